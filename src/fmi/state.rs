@@ -18,9 +18,11 @@
 use super::instance::State;
 use crate::model::variables::{Access, Causality, variables};
 use crate::model::{Inputs, Model, Parameters};
+use crate::response::Azimuth;
 
 const MAGIC: &[u8; 4] = b"RBFS";
-const VERSION: u32 = 1;
+/// 2: the carried azimuth (sin ψ, cos ψ, age) follows the modal pairs.
+const VERSION: u32 = 2;
 
 /// Everything an instance holds, as fmi2GetFMUstate copies it.
 #[derive(Debug, Clone)]
@@ -113,6 +115,11 @@ impl Snapshot {
                     p.extend_from_slice(&q.to_le_bytes());
                     p.extend_from_slice(&v.to_le_bytes());
                 }
+                let a = m.response().azimuth_carrier();
+                for v in [a.t, a.sin, a.cos] {
+                    p.extend_from_slice(&v.to_le_bytes());
+                }
+                p.extend_from_slice(&a.age.to_le_bytes());
             }
         }
         let mut out = Vec::with_capacity(p.len() + 24);
@@ -191,9 +198,15 @@ impl Snapshot {
                 for _ in 0..n {
                     pairs.push((r.f64()?, r.f64()?));
                 }
+                let azimuth = Azimuth {
+                    t: r.f64()?,
+                    sin: r.f64()?,
+                    cos: r.f64()?,
+                    age: r.u32()?,
+                };
                 let mut m = Model::new(params.clone(), inputs, start_time)
                     .map_err(|e| format!("FMU state: rebuilding the model: {e}"))?;
-                m.restore(time, &pairs).map_err(|e| e.0)?;
+                m.restore(time, &pairs, azimuth).map_err(|e| e.0)?;
                 Some(m)
             }
             _ => return Err("FMU state: bad model flag".into()),

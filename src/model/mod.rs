@@ -9,7 +9,7 @@
 pub mod variables;
 
 use crate::aero::{self, BladeElement};
-use crate::response::{LoadInputs, Response, ResponseError};
+use crate::response::{Azimuth, LoadInputs, Response, ResponseError};
 use crate::section::laminate::PlyMaterial;
 use crate::section::{
     CoreMaterial, DirectSection, SectionInputs, SectionProperties, SectionSource,
@@ -550,7 +550,12 @@ impl Model {
     /// Restore the dynamic state: time and modal coordinates/velocities (as from
     /// [`Response::state`]). The parameters and inputs must be the ones the state was taken
     /// with; the count of modal pairs must match `solver.modes`.
-    pub fn restore(&mut self, time: f64, state: &[(f64, f64)]) -> Result<(), ModelError> {
+    pub fn restore(
+        &mut self,
+        time: f64,
+        state: &[(f64, f64)],
+        azimuth: Azimuth,
+    ) -> Result<(), ModelError> {
         if state.len() != self.response.n_modes() {
             return Err(ModelError(format!(
                 "FMU state has {} modal coordinates, the model {}",
@@ -561,6 +566,9 @@ impl Model {
         if !time.is_finite() || state.iter().any(|(q, v)| !q.is_finite() || !v.is_finite()) {
             return Err(ModelError("FMU state holds a non-finite value".into()));
         }
+        self.response
+            .set_azimuth_carrier(azimuth)
+            .map_err(|e| ModelError(e.0))?;
         self.time = time;
         self.response.set_state(state.iter().copied());
         Ok(())

@@ -329,11 +329,100 @@ pub struct Response {
     steps: Vec<ModeStep>,
     step_h: f64,
     steps_full: bool,
-    /// Combined forcing matrices Σ cⱼ Wⱼ per mode for the current load and step.
-    combined: Vec<SMatrix<f64, 2, 5>>,
+    /// Per mode, for the current load and step: the columns of [E | Σ cⱼ Wⱼ] (2 × 7,
+    /// column-major), so that (q, q̇) ← Σₖ colₖ sₖ with s = (q, q̇, z): two lanes per column.
+    combined: Vec<[f64; 14]>,
     combined_valid: bool,
     /// The aerodynamic damping of `aero.damping`, when on.
     aero: Option<AeroDamping>,
+    /// The order-0 outputs as one linear map (without aerodynamic damping): `y = Σᵢ (Qᵢ qᵢ +
+    /// Vᵢ q̇ᵢ) + Σⱼ Zⱼ zⱼ(t)`, the mode accelerations and the residual folded in; see
+    /// [`OutputMap`].
+    map: OutputMap,
+    /// (sin ψ, cos ψ) at the end of the last step, carried by rotation.
+    carrier: Azimuth,
+    /// (h, sin Ωh, cos Ωh) of the last step size.
+    rotation: (f64, f64, f64),
+}
+
+/// Steps the azimuth is carried by rotation before it is evaluated afresh.
+const RESYNC: u32 = 32;
+
+/// The azimuth functions at the end of the last step, `(sin ψ, cos ψ)` at time `t`, carried
+/// from step to step by the rotation through Ωh (ours, for speed: no sin/cos per step) and
+/// evaluated afresh every [`RESYNC`] steps (`age` counts the rotations since), so that the
+/// carried value stays within a few 10⁻¹⁵ of sin/cos(Ωt + ψ₀). Part of the FMU state: a
+/// restored run repeats the original to the bit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Azimuth {
+    /// Time the values hold for (NaN: none).
+    pub t: f64,
+    /// sin ψ(t).
+    pub sin: f64,
+    /// cos ψ(t).
+    pub cos: f64,
+    /// Rotations since the last fresh evaluation.
+    pub age: u32,
+}
+
+impl Azimuth {
+    const NONE: Azimuth = Azimuth {
+        t: f64::NAN,
+        sin: 0.0,
+        cos: 1.0,
+        age: 0,
+    };
+}
+
+/// Number of order-0 outputs in the [`OutputMap`]: tip w, ẇ, θ, θ̇, root shear, flap moment,
+/// torque, lift.
+const N_OUT: usize = 8;
+
+/// The order-0 outputs as a linear map of the modal state and of z = (1, sin ψ, cos ψ,
+/// sin 2ψ, cos 2ψ). With q̈ᵢ = pᵢ(z) − 2ζωᵢq̇ᵢ − ωᵢ²qᵢ substituted into the inertial terms
+/// and the residual coefficients cₖ, ċₖ, c̈ₖ written out in z (d/dt sin ψ = Ω cos ψ,
+/// d/dt cos 2ψ = −2Ω sin 2ψ), every output is `Σᵢ (Qᵢ qᵢ + Vᵢ q̇ᵢ) + Σⱼ Zⱼ zⱼ`: the same sums
+/// as [`Response::output_derivatives`], reordered into one pass over contiguous rows (ours,
+/// for speed; equal to the general path to rounding).
+#[derive(Debug, Clone, Default)]
+struct OutputMap {
+    /// Per mode, the non-zero entries of Qᵢ and Vᵢ: (tip w, tip θ) (Q at outputs 0, 2 and V
+    /// at 1, 3, the same values), then Q and V at the root loads 4..7 (none reach the lift).
+    modes: Vec<ModeRow>,
+    z: [[f64; N_OUT]; 5],
+}
+
+/// The non-zero entries of one mode's rows of the [`OutputMap`].
+#[derive(Debug, Clone, Copy, Default)]
+struct ModeRow {
+    tip: [f64; 2],
+    q_root: [f64; 3],
+    v_root: [f64; 3],
+}
+
+/// How one shape's functionals enter the outputs through its coordinate, velocity and
+/// acceleration (rows of [`OutputMap`]; the signs of [`Response::output_derivatives`]).
+fn output_rows(f: &Functionals) -> ([f64; N_OUT], [f64; N_OUT], [f64; N_OUT]) {
+    let q = [
+        f.tip_w,
+        0.0,
+        f.tip_theta,
+        0.0,
+        0.0,
+        -f.moment_cf,
+        f.torque_cf,
+        0.0,
+    ];
+    let v = [0.0, f.tip_w, 0.0, f.tip_theta, 0.0, 0.0, 0.0, 0.0];
+    let a = [0.0, 0.0, 0.0, 0.0, -f.shear, -f.moment, -f.torque, 0.0];
+    (q, v, a)
+}
+
+/// `acc += s · row`.
+fn axpy(acc: &mut [f64; N_OUT], s: f64, row: &[f64; N_OUT]) {
+    for (a, r) in acc.iter_mut().zip(row) {
+        *a += s * r;
+    }
 }
 
 /// Largest number of kept modes (stack scratch in the output evaluation).
@@ -436,10 +525,27 @@ impl Response {
             steps: Vec::with_capacity(n),
             step_h: f64::NAN,
             steps_full: false,
-            combined: vec![SMatrix::zeros(); n],
+            combined: vec![[0.0; 14]; n],
             combined_valid: false,
             aero,
+            map: OutputMap::default(),
+            carrier: Azimuth::NONE,
+            rotation: (f64::NAN, 0.0, 1.0),
         };
+        let zeta = damping;
+        for (m, &wi) in r.mode_out.iter().zip(&r.w) {
+            let (q, v, a) = output_rows(m);
+            let (mut mq, mut mv) = (q, v);
+            axpy(&mut mq, -wi * wi, &a);
+            axpy(&mut mv, -2.0 * zeta * wi, &a);
+            debug_assert!(mq[1] == 0.0 && mq[3] == 0.0 && mv[0] == 0.0 && mv[2] == 0.0);
+            debug_assert!(mq[7] == 0.0 && mv[7] == 0.0 && mq[0] == mv[1] && mq[2] == mv[3]);
+            r.map.modes.push(ModeRow {
+                tip: [mq[0], mq[2]],
+                q_root: [mq[4], mq[5], mq[6]],
+                v_root: [mv[4], mv[5], mv[6]],
+            });
+        }
         r.set_load(load);
         Ok(r)
     }
@@ -467,7 +573,6 @@ impl Response {
     pub fn set_load(&mut self, load: &LoadInputs) {
         self.inputs = *load;
         self.load = load.coefficients(self.omega, self.r0);
-        self.phase = load.azimuth;
         self.interpolated = load.rates.iter().any(|r| *r != 0.0);
         for (f, m) in self.forcing.iter_mut().zip(&self.modal_load) {
             for (j, fj) in f.iter_mut().enumerate() {
@@ -477,6 +582,46 @@ impl Response {
             }
         }
         self.combined_valid = false;
+        if load.azimuth != self.phase {
+            self.carrier = Azimuth::NONE;
+        }
+        self.phase = load.azimuth;
+        self.build_output_z();
+    }
+
+    /// The z-rows of the [`OutputMap`] for the current load: the modal forcing through the
+    /// accelerations, the residual shapes and the lift through cₖ(t) and its derivatives.
+    fn build_output_z(&mut self) {
+        let om = self.omega;
+        let mut z = [[0.0; N_OUT]; 5];
+        for (m, f) in self.mode_out.iter().zip(&self.forcing) {
+            let (_, _, a) = output_rows(m);
+            // pᵢ = f₀ + f₁ sin ψ + f₂ cos 2ψ (z-components 0, 1, 4).
+            for (slot, zj) in FORCED.into_iter().enumerate() {
+                axpy(&mut z[zj], f[slot][0], &a);
+            }
+        }
+        for (k, r) in self.residual_out.iter().enumerate() {
+            let (q, v, a) = output_rows(r);
+            let l = self.span[k];
+            let mut qz = q;
+            axpy(
+                &mut qz,
+                1.0,
+                &[0.0, 0.0, 0.0, 0.0, l, self.span_moment(k), self.arm * l, l],
+            );
+            let [c0, c1, c2] = [0, 1, 2].map(|j| self.load[k][j][0]);
+            // cₖ = c0 + c1 sin ψ + c2 cos 2ψ; ċₖ = c1 Ω cos ψ − 2Ω c2 sin 2ψ;
+            // c̈ₖ = −Ω² c1 sin ψ − 4Ω² c2 cos 2ψ.
+            axpy(&mut z[0], c0, &qz);
+            axpy(&mut z[1], c1, &qz);
+            axpy(&mut z[1], -om * om * c1, &a);
+            axpy(&mut z[2], om * c1, &v);
+            axpy(&mut z[3], -2.0 * om * c2, &v);
+            axpy(&mut z[4], c2, &qz);
+            axpy(&mut z[4], -4.0 * om * om * c2, &a);
+        }
+        self.map.z = z;
     }
 
     fn prepare(&mut self, h: f64) {
@@ -518,12 +663,20 @@ impl Response {
             self.steps_full = true;
         }
         if !self.combined_valid {
-            for ((c, s), f) in self.combined.iter_mut().zip(&self.steps).zip(&self.forcing) {
-                *c = SMatrix::zeros();
+            for ((p, s), f) in self.combined.iter_mut().zip(&self.steps).zip(&self.forcing) {
+                let mut c = SMatrix::<f64, 2, 5>::zeros();
                 let orders = if self.interpolated { 4 } else { 1 };
                 for (slot, fj) in f.iter().enumerate() {
                     for (n, v) in fj.iter().enumerate().take(orders) {
-                        *c += s.w[slot][n] * *v;
+                        c += s.w[slot][n] * *v;
+                    }
+                }
+                for r in 0..2 {
+                    for col in 0..2 {
+                        p[2 * col + r] = s.e[(r, col)];
+                    }
+                    for j in 0..5 {
+                        p[4 + 2 * j + r] = c[(r, j)];
                     }
                 }
             }
@@ -531,9 +684,34 @@ impl Response {
         }
     }
 
-    fn z(&self, t: f64) -> SVector<f64, 5> {
-        let (s1, c1) = (self.omega * t + self.phase).sin_cos();
-        SVector::<f64, 5>::new(1.0, s1, c1, 2.0 * s1 * c1, c1 * c1 - s1 * s1)
+    /// z(t) = (1, sin ψ, cos ψ, sin 2ψ, cos 2ψ), ψ = Ωt + ψ₀ (the carried values when they
+    /// hold for t).
+    fn z(&self, t: f64) -> [f64; 5] {
+        let (s1, c1) = if self.carrier.t == t {
+            (self.carrier.sin, self.carrier.cos)
+        } else {
+            (self.omega * t + self.phase).sin_cos()
+        };
+        [1.0, s1, c1, 2.0 * s1 * c1, c1 * c1 - s1 * s1]
+    }
+
+    /// The carried azimuth (FMU state).
+    pub fn azimuth_carrier(&self) -> Azimuth {
+        self.carrier
+    }
+
+    /// Restore the carried azimuth (FMU state); values that are not a point of the unit
+    /// circle to rounding are refused.
+    pub fn set_azimuth_carrier(&mut self, a: Azimuth) -> Result<(), ResponseError> {
+        let norm = a.sin.hypot(a.cos);
+        if !(a.t.is_nan() || (a.t.is_finite() && (norm - 1.0).abs() < 1e-12 && a.age <= RESYNC)) {
+            return Err(ResponseError(format!(
+                "FMU state: azimuth carrier (t = {}, sin = {}, cos = {}, age = {}) is invalid",
+                a.t, a.sin, a.cos, a.age
+            )));
+        }
+        self.carrier = a;
+        Ok(())
     }
 
     /// Advance from time `t` by `h`, the inputs held (or moving along their rates, after
@@ -552,24 +730,57 @@ impl Response {
             aero.step(&mut self.x, t, h, &held, mid.v_inf, self.omega, self.phase);
         } else {
             self.prepare(h);
-            let z = self.z(t);
-            for ((x, s), c) in self.x.iter_mut().zip(&self.steps).zip(&self.combined) {
-                *x = s.e * *x + c * z;
+            let [_, z1, z2, z3, z4] = self.z(t);
+            for (x, p) in self.x.iter_mut().zip(&self.combined) {
+                let (q, v) = (x[0], x[1]);
+                for r in 0..2 {
+                    // z₀ = 1.
+                    x[r] = p[r] * q
+                        + p[2 + r] * v
+                        + p[4 + r]
+                        + p[6 + r] * z1
+                        + p[8 + r] * z2
+                        + p[10 + r] * z3
+                        + p[12 + r] * z4;
+                }
             }
         }
         if self.interpolated {
             let next = self.inputs.advanced(h);
             self.set_load(&next);
         }
+        // The outputs at t + h and the next step start there (t + h, the same expression as
+        // the model's clock): carry (sin ψ, cos ψ) by the rotation through Ωh.
+        let t1 = t + h;
+        let c = self.carrier;
+        self.carrier = if c.t == t && c.age < RESYNC {
+            if self.rotation.0 != h {
+                let (sh, ch) = (self.omega * h).sin_cos();
+                self.rotation = (h, sh, ch);
+            }
+            let (_, sh, ch) = self.rotation;
+            Azimuth {
+                t: t1,
+                sin: c.sin * ch + c.cos * sh,
+                cos: c.cos * ch - c.sin * sh,
+                age: c.age + 1,
+            }
+        } else {
+            let (sin, cos) = (self.omega * t1 + self.phase).sin_cos();
+            Azimuth {
+                t: t1,
+                sin,
+                cos,
+                age: 0,
+            }
+        };
     }
 
     /// The time derivatives n = 0 … MAX_ORDER + 2 of zⱼ(t) for the forced components
     /// j ∈ {1, sin ψ, cos 2ψ}, from one sin/cos (double angle for 2ψ; each derivative turns
     /// sin → cos → −sin → −cos with a factor Ω, resp. 2Ω).
     fn z_table(&self, t: f64) -> [[f64; 3]; MAX_ORDER + 3] {
-        let psi = self.omega * t + self.phase;
-        let (s, c) = psi.sin_cos();
-        let (s2, c2) = (2.0 * s * c, c * c - s * s);
+        let [_, s, c, s2, c2] = self.z(t);
         let mut out = [[0.0; 3]; MAX_ORDER + 3];
         let (mut w1, mut w2) = (1.0, 1.0);
         for (n, row) in out.iter_mut().enumerate() {
@@ -655,6 +866,17 @@ impl Response {
     #[allow(clippy::needless_range_loop)]
     pub fn output_derivatives(&self, t: f64, order: usize) -> ResponseOutputs {
         let order = order.min(MAX_ORDER);
+        if order == 0 && self.aero.is_none() {
+            self.output_values(t)
+        } else {
+            self.output_sums(t, order)
+        }
+    }
+
+    /// The general path of [`Response::output_derivatives`]: the sums over modes and residual
+    /// shapes with the accelerations from [`Response::time_derivatives`].
+    #[allow(clippy::needless_range_loop)]
+    fn output_sums(&self, t: f64, order: usize) -> ResponseOutputs {
         // Load coefficients cₖ⁽ʳ⁾ for r = order, order + 1, order + 2.
         let zt = self.z_table(t);
         let mut ck = [[0.0; 3]; 3];
@@ -726,9 +948,114 @@ impl Response {
         }
     }
 
+    /// The order-0 outputs without aerodynamic damping through the [`OutputMap`].
+    fn output_values(&self, t: f64) -> ResponseOutputs {
+        let z = self.z(t);
+        let mut y = [0.0; N_OUT];
+        for (zj, row) in z.iter().zip(&self.map.z) {
+            axpy(&mut y, *zj, row);
+        }
+        let (mut tq, mut tv, mut root) = ([0.0; 2], [0.0; 2], [0.0; 3]);
+        for (x, m) in self.x.iter().zip(&self.map.modes) {
+            let (q, v) = (x[0], x[1]);
+            for k in 0..2 {
+                tq[k] += m.tip[k] * q;
+                tv[k] += m.tip[k] * v;
+            }
+            for ((r, a), b) in root.iter_mut().zip(&m.q_root).zip(&m.v_root) {
+                *r += a * q + b * v;
+            }
+        }
+        y[0] += tq[0];
+        y[1] += tv[0];
+        y[2] += tq[1];
+        y[3] += tv[1];
+        for k in 0..3 {
+            y[4 + k] += root[k];
+        }
+        ResponseOutputs {
+            tip_w: y[0],
+            tip_w_dot: y[1],
+            tip_theta: y[2],
+            tip_theta_dot: y[3],
+            root_shear: y[4],
+            root_flap_moment: y[5],
+            root_torque: y[6],
+            lift: y[7],
+        }
+    }
+
     /// ∫₀ˡ x·xᵏ dx.
     fn span_moment(&self, k: usize) -> f64 {
         let l = self.span[0];
         l.powi(k as i32 + 2) / (k as f64 + 2.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::RESYNC;
+    use crate::model::{Inputs, Model, Parameters};
+
+    /// The folded output map against the plain sums over modes and residual shapes (the
+    /// general path, a different order of the same arithmetic): equal to rounding, with a
+    /// non-zero state, a gust (sin ψ) and interpolated inputs (moving load coefficients).
+    #[test]
+    fn output_map_equals_the_sums() {
+        let inputs = Inputs {
+            v_inf: 4.0,
+            inflow_delta: 0.3,
+            ..Inputs::default()
+        };
+        let mut m = Model::new(Parameters::default(), inputs, 0.0).unwrap();
+        m.set_input_rates([0.01, 2.0, -0.1]).unwrap();
+        let mut worst: f64 = 0.0;
+        for n in 0..400 {
+            let t = m.time();
+            let r = m.response();
+            let (a, b) = (r.output_values(t), r.output_sums(t, 0));
+            let pairs = [
+                (a.tip_w, b.tip_w, 0.1),
+                (a.tip_w_dot, b.tip_w_dot, 1.0),
+                (a.tip_theta, b.tip_theta, 0.01),
+                (a.tip_theta_dot, b.tip_theta_dot, 1.0),
+                (a.root_shear, b.root_shear, b.lift.abs()),
+                (a.root_flap_moment, b.root_flap_moment, b.lift.abs()),
+                (a.root_torque, b.root_torque, b.lift.abs() * 0.01),
+                (a.lift, b.lift, b.lift.abs()),
+            ];
+            for (i, (x, y, scale)) in pairs.into_iter().enumerate() {
+                let e = (x - y).abs() / scale.max(y.abs());
+                assert!(e < 1e-12, "step {n} output {i}: {x} vs {y}");
+                worst = worst.max(e);
+            }
+            m.step(if n % 3 == 0 { 1e-3 } else { 2.7e-3 }).unwrap();
+        }
+        println!("largest relative difference {worst:.2e}");
+    }
+
+    /// The azimuth carried by rotation against sin/cos(Ωt + ψ₀) evaluated afresh, over 10⁵
+    /// steps of a varying size. Bound: the rotation adds the exact steps while the clock
+    /// t ← t + h rounds by up to ε·t/2 each time, so between re-evaluations (every `RESYNC`
+    /// steps) the two phases part by at most RESYNC·Ω·ε·t: a time difference of ~1e-13 s.
+    #[test]
+    fn carried_azimuth_follows_sin_cos() {
+        let params = Parameters {
+            azimuth: 0.7,
+            ..Parameters::default()
+        };
+        let mut m = Model::new(params, Inputs::default(), 0.0).unwrap();
+        let mut worst: f64 = 0.0;
+        for n in 0..100_000 {
+            m.step(if n % 1000 < 500 { 1e-3 } else { 7e-4 }).unwrap();
+            let r = m.response();
+            let a = r.azimuth_carrier();
+            assert_eq!(a.t, m.time());
+            let (s, c) = (r.omega * a.t + r.phase).sin_cos();
+            worst = worst.max((a.sin - s).abs()).max((a.cos - c).abs());
+        }
+        let bound = RESYNC as f64 * m.response().omega * f64::EPSILON * m.time();
+        println!("largest deviation {worst:.2e} (bound {bound:.2e})");
+        assert!(worst < bound, "{worst}");
     }
 }
