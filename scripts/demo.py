@@ -214,6 +214,30 @@ def airfoil_section_report(fmu):
           f"by E_shell*Ip {f['section.EI_shell_moment']:.0f}), D_t {f['section.GJ']:.0f} N m2, "
           f"rhoA {f['section.mass']:.4f} kg/m, principal axis {math.degrees(f['section.principal_angle']):.2f} deg")
     print("  gamma: Bredt-Batho (shell) and Saint-Venant (core) estimates; e: thin-wall shear centre of the shell")
+    torsion_report(fmu)
+
+
+def torsion_report(fmu):
+    """The airfoil source's torsion by both models (section.torsion) against the paper's CAD
+    gamma values, and what each does to the closed-form f1t of Table 5 (Eq. 42)."""
+    names = ["section.gamma_shell", "section.gamma_core", "section.GJ", "freq.paper.torsion[1]",
+             "freq.paper.bending[1]"]
+    paper_f = calculated(fmu, names, **{"section.source": 1, **AT_REST})
+    print("\nTorsion of the airfoil section, section.torsion = thin_wall and fe, against the paper's CAD values"
+          " (closed-form f1t at Omega = 0; Table 5 lists 35.64 Hz):")
+    print(f"  {'':26} {'gamma_shell':>12} {'gamma_core':>11} {'D_t':>8} {'f1t':>8} {'vs Table 5':>10}")
+    print(f"  {'paper (CAD), Eq. 13':26} {3.869e-7 * 1e9:12.1f} {7.839e-7 * 1e9:11.1f} "
+          f"{paper_f['section.GJ']:8.0f} {paper_f['freq.paper.torsion[1]']:8.2f} "
+          f"{pct(paper_f['freq.paper.torsion[1]'], 35.64):+9.1f}%")
+    for label, model in (("thin_wall (Eq. 13)", 1), ("fe (2-D, bonded)", 2)):
+        f = fe = calculated(fmu, names, **{"section.source": 2, "section.torsion": model, **AT_REST})
+        print(f"  {label:26} {f['section.gamma_shell'] * 1e9:12.1f} {f['section.gamma_core'] * 1e9:11.1f} "
+              f"{f['section.GJ']:8.0f} {f['freq.paper.torsion[1]']:8.2f} "
+              f"{pct(f['freq.paper.torsion[1]'], 35.64):+9.1f}%")
+    print(f"  (gamma in 1e-9 m4, D_t in N m2.) The exact 2-D torsion of the section the paper describes lies above"
+          f" its CAD gamma_shell and gamma_core by {pct(fe['section.gamma_shell'], 3.869e-7):.0f} % and "
+          f"{pct(fe['section.gamma_core'], 7.839e-7):.0f} %: the CAD values, not the thin-wall estimates,"
+          " are low, and Table 5's f1t rests on them.")
 
 
 def campbell_report(fmu, out):

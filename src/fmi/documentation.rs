@@ -43,7 +43,9 @@ composite helicopter rotor blade at hovering condition</i>.</p>\n\
 (Eq. 1), G<sub>shell</sub> (Eq. 11); the sandwich section, E<sub>core</sub> (Eq. 4), neutral axis (Eqs. 5&ndash;7), \
 D<sub>b</sub> (Eqs. 8&ndash;10, with Eq. 3 for the shell under <code>airfoil</code>), D<sub>t</sub> (Eqs. 12&ndash;13), \
 &rho;A (Eq. 15); from the paper's listed areas and inertias (<code>published</code>), from the NACA geometry with \
-Bredt&ndash;Batho and Saint-Venant torsion constants and the thin-wall shear centre (<code>airfoil</code>), or given \
+Bredt&ndash;Batho and Saint-Venant torsion constants (or, with <code>section.torsion = fe</code>, the 2-D \
+finite-element Saint-Venant torsion of the bonded shell and core) and the thin-wall shear centre \
+(<code>airfoil</code>), or given \
 (<code>direct</code>).</li>\
 <li><b>Structure</b>: a coupled flap-bending&ndash;torsion finite-element beam derived from the kinetic and strain \
 energies (Eqs. 16&ndash;19 in one consistent sign convention): Hermite cubic w, quadratic &theta;, mass coupling \
@@ -68,8 +70,10 @@ arm of Eq. 22; quasi-steady, linear, unstalled lift (|pitch| &le; 0.35 rad); uni
 a host's own through <code>aero.inflow_delta</code>); elastic twist does not change the angle of attack (as in \
 the paper).</li>\
 <li>Trim needs dynamic pressure: at <code>rotor.omega</code> = 0 use <code>rotor.pitch_mode = fixed</code>.</li>\
-<li>The <code>airfoil</code> section's torsion constants are thin-wall/solid-section estimates (the shell's is \
-about 14 % above the paper's CAD value), its shear centre neglects the core.</li>\
+<li>The <code>airfoil</code> section's torsion constants: by default thin-wall/solid-section estimates; the \
+exact 2-D solution (<code>section.torsion = fe</code>) lies 2.6 % (shell) and 5 % (core) above them and both lie \
+above the paper's CAD values (by 17 % and 14 % for the 2-D solution), so the airfoil source's f1t is above \
+Table 5's. The shear centre neglects the core.</li>\
 <li>Model Exchange declares 2 &times; 40 continuous states; modes past <code>solver.modes</code> stay at zero.</li>\
 <li>With <code>aero.damping</code> and a gust (V&infin; &ne; 0) the periodic part of the damping is integrated to \
 second order (exponential midpoint), not exactly.</li></ul>\n";

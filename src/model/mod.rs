@@ -12,7 +12,7 @@ use crate::aero::{self, BladeElement};
 use crate::response::{Azimuth, LoadInputs, Response, ResponseError};
 use crate::section::laminate::PlyMaterial;
 use crate::section::{
-    CoreMaterial, DirectSection, SectionInputs, SectionProperties, SectionSource,
+    CoreMaterial, DirectSection, SectionInputs, SectionProperties, SectionSource, TorsionModel,
 };
 use crate::structure::closed_form::{ClosedFormBeam, PaperFrequencies};
 use crate::structure::fem::{BeamConfig, BeamSection, FeModel, ModeKind, Modes, StructureError};
@@ -115,6 +115,7 @@ impl Default for Parameters {
                 core_nu: 0.3,
                 rohacell_to: 0.1812,
                 source: SectionSource::Published,
+                torsion: TorsionModel::ThinWall,
                 direct: DirectSection {
                     ei: 2215.0,
                     gj: 5005.0,

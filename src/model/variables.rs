@@ -7,7 +7,7 @@
 //! `Parameters::default()` and `Inputs::default()`, so the XML cannot drift from the code.
 
 use super::{Inputs, Model, Outputs, Parameters, PitchMode};
-use crate::section::SectionSource;
+use crate::section::{SectionSource, TorsionModel};
 use crate::structure::fem::ModeKind;
 use std::sync::OnceLock;
 
@@ -62,6 +62,21 @@ pub static SECTION_SOURCE: EnumType = EnumType {
     ],
 };
 
+/// `section.torsion`.
+pub static TORSION_MODEL: EnumType = EnumType {
+    name: "TorsionModel",
+    items: &[
+        (
+            "thin_wall",
+            "Bredt-Batho (shell) and Saint-Venant's estimate (core), Eq. 13",
+        ),
+        (
+            "fe",
+            "2-D finite-element Saint-Venant torsion of the bonded shell and core",
+        ),
+    ],
+};
+
 /// `rotor.pitch_mode`.
 pub static PITCH_MODE: EnumType = EnumType {
     name: "PitchMode",
@@ -87,7 +102,7 @@ pub static MODE_KIND: EnumType = EnumType {
 };
 
 /// Every enumeration type, for `TypeDefinitions`.
-pub static ENUM_TYPES: [&EnumType; 3] = [&SECTION_SOURCE, &PITCH_MODE, &MODE_KIND];
+pub static ENUM_TYPES: [&EnumType; 4] = [&SECTION_SOURCE, &TORSION_MODEL, &PITCH_MODE, &MODE_KIND];
 
 /// How a variable is read and written.
 #[derive(Clone, Copy)]
@@ -450,6 +465,11 @@ fn build() -> Vec<Variable> {
             p.section.source = SectionSource::from_index(v).ok_or_else(|| format!("section.source = {v}: must be 1 (published), 2 (airfoil) or 3 (direct)"))?;
             Ok(())
         })).enumeration = Some(&SECTION_SOURCE);
+    t.push("section.torsion", C::Parameter, V::Fixed, "", "torsion constants of the airfoil source: thin_wall (Bredt-Batho shell + Saint-Venant core, Eq. 13) or fe (2-D finite-element torsion of the bonded section, about 50 ms at initialization); ignored by the other sources",
+        Access::Integer(|p| p.section.torsion as i32, |p, v| {
+            p.section.torsion = TorsionModel::from_index(v).ok_or_else(|| format!("section.torsion = {v}: must be 1 (thin_wall) or 2 (fe)"))?;
+            Ok(())
+        })).enumeration = Some(&TORSION_MODEL);
     t.real(
         "section.direct.EI",
         "N.m2",

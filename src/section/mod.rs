@@ -17,6 +17,7 @@ pub mod geometry;
 pub mod laminate;
 pub mod polygon;
 pub mod thin_wall;
+pub mod torsion;
 
 use geometry::AirfoilSection;
 use laminate::{Laminate, PlyMaterial};
@@ -43,6 +44,29 @@ impl SectionSource {
             1 => Some(SectionSource::Published),
             2 => Some(SectionSource::Airfoil),
             3 => Some(SectionSource::Direct),
+            _ => None,
+        }
+    }
+}
+
+/// How the `airfoil` source computes the torsion constants (`section.torsion`, from 1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TorsionModel {
+    /// Bredt–Batho for the shell cell and Saint-Venant's estimate for the core, summed as in
+    /// Eq. 13 (the approximations the paper's method implies).
+    ThinWall = 1,
+    /// The 2-D finite-element Saint-Venant solution of the bonded shell + core
+    /// ([`torsion::airfoil_torsion`], ours): γ_shell and γ_core of each part alone, and D_t of
+    /// the bonded section in place of Eq. 13.
+    Fe = 2,
+}
+
+impl TorsionModel {
+    /// From the 1-based enumeration value.
+    pub fn from_index(i: i32) -> Option<TorsionModel> {
+        match i {
+            1 => Some(TorsionModel::ThinWall),
+            2 => Some(TorsionModel::Fe),
             _ => None,
         }
     }
@@ -82,6 +106,8 @@ pub struct SectionInputs {
     pub rohacell_to: f64,
     /// Which source to use.
     pub source: SectionSource,
+    /// Torsion constants of the `airfoil` source.
+    pub torsion: TorsionModel,
     /// Beam properties for [`SectionSource::Direct`].
     pub direct: DirectSection,
 }
@@ -389,6 +415,24 @@ impl SectionInputs {
                 .map(|(r, a)| r * (a.iyy + a.area * (a.cx - cg[0]).powi(2)))
                 .sum();
             let x_sc = air.cell.shear_centre[0];
+            let fe_torsion = match self.torsion {
+                TorsionModel::ThinWall => None,
+                TorsionModel::Fe => {
+                    let g_core = e_core / (2.0 * (1.0 + self.core_nu));
+                    // Two or more elements through the shell and at least 270 along the chord
+                    // (0.06 % from the converged value at the Bo 105's 1 mm; torsion.rs).
+                    let size = (self.shell_thickness / 2.0).min(self.chord / 270.0);
+                    let t = torsion::airfoil_torsion(&air, lam.g_shell(), g_core, size).map_err(
+                        |e| {
+                            SectionError(format!(
+                                "section.torsion = fe (shell.thickness = {}, blade.chord = {}): {e}",
+                                self.shell_thickness, self.chord
+                            ))
+                        },
+                    )?;
+                    Some(t)
+                }
+            };
             let g = SandwichGeometry {
                 a_shell: shell.area,
                 a_rohacell: air.rohacell.area,
@@ -397,8 +441,8 @@ impl SectionInputs {
                 y_core: core.cy,
                 i_shell: shell.principal().0,
                 i_core: core.principal().0,
-                gamma_shell: air.cell.torsion_constant,
-                gamma_core: air.gamma_core,
+                gamma_shell: fe_torsion.map_or(air.cell.torsion_constant, |t| t.gamma_shell),
+                gamma_core: fe_torsion.map_or(air.gamma_core, |t| t.gamma_core),
                 offset: cg[0] - x_sc,
                 y_upper: air.outer.y_upper_at(x_station),
                 y_lower: air.outer.y_lower_at(x_station),
@@ -408,6 +452,11 @@ impl SectionInputs {
             // Eq. 3 for the shell's own bending term, as the paper does.
             let ei_eq3 = b * air.reference_y2;
             let mut p = self.sandwich(&lam, &g, ei_eq3);
+            if let Some(t) = fe_torsion {
+                // The bonded section: the core restrains the shell's warping, so D_t exceeds
+                // the sum of Eq. 13 over the parts alone.
+                p.gj = t.composite;
+            }
             p.set_mass_moments(flap, chordwise);
             p.ei_shell_eq3 = ei_eq3;
             p.x_shear_centre = x_sc;
@@ -549,6 +598,7 @@ mod tests {
             core_nu: 0.3,
             rohacell_to: 0.1812,
             source: SectionSource::Published,
+            torsion: TorsionModel::ThinWall,
             direct: DirectSection {
                 ei: 1.0,
                 gj: 1.0,

@@ -107,6 +107,46 @@ def test_airfoil_source_against_the_papers_listed_section(fmu_path):
     assert f["freq.paper.torsion[1]"] == pytest.approx(paper.TABLE5["f1t"][0], rel=0.08)
 
 
+def test_fe_torsion_of_the_airfoil_section(fmu_path):
+    """section.torsion = fe (the 2-D warping solution, checked against closed forms in
+    src/section/torsion.rs) against the thin-wall estimates of the same geometry, and the
+    paper's CAD values against both."""
+    names = ["section.gamma_shell", "section.gamma_core", "section.GJ", "section.G_shell",
+             "section.G_core", "section.EI", "freq.paper.torsion[1]"]
+    thin = calculated(fmu_path, names, **{"section.source": 2, **AT_REST})
+    fe = calculated(fmu_path, names, **{"section.source": 2, "section.torsion": 2, **AT_REST})
+    # Thin-wall theory's error is of order t/(enclosed size) and the open part t^3: 4 %;
+    # Saint-Venant's A^4/(4 pi^2 J_p) is exact for an ellipse only: 10 %.
+    assert thin["section.gamma_shell"] == pytest.approx(fe["section.gamma_shell"], rel=0.04)
+    assert thin["section.gamma_core"] == pytest.approx(fe["section.gamma_core"], rel=0.10)
+    # Bonding can only stiffen (the joint energy minimum is over fewer warping fields).
+    parts = fe["section.G_shell"] * fe["section.gamma_shell"] + fe["section.G_core"] * fe["section.gamma_core"]
+    assert fe["section.GJ"] > parts
+    assert fe["section.EI"] == thin["section.EI"]
+    # The paper's CAD gamma values lie below both, by more than either model's error.
+    for key, cad in (("section.gamma_shell", 3.869e-7), ("section.gamma_core", 7.839e-7)):
+        assert fe[key] > 1.10 * cad and thin[key] > 1.05 * cad
+
+
+def test_bad_torsion_model_is_named(fmu_path):
+    md = read_model_description(fmu_path)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    d = fmpy.extract(fmu_path)
+    try:
+        fmu = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier="RotorBlade", instanceName="t")
+        fmu.instantiate()
+        with pytest.raises(Exception):
+            fmu.setInteger([vr["section.torsion"]], [3])
+        fmu.setupExperiment(startTime=0.0)
+        fmu.setInteger([vr["section.torsion"]], [2])
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        fmu.terminate()
+        fmu.freeInstance()
+    finally:
+        shutil.rmtree(d, ignore_errors=True)
+
+
 def test_direct_source_reproduces_published(fmu_path):
     keys = ["section.EI", "section.GJ", "section.mass", "section.polar_inertia",
             "section.offset", "section.inertia_difference"]
