@@ -77,13 +77,13 @@ header:
 BENCH_DIR := target/bench
 bench: venv fmu
 	$(CC) $(CFLAGS_C) -o target/c_bench tests/c/bench.c $(C_LINK)
-	rm -rf $(BENCH_DIR)/trivial $(BENCH_DIR)/Trivial.fmu
-	mkdir -p $(BENCH_DIR)/trivial/binaries/linux64
-	$(CC) -std=c11 -Wall -Wextra -Werror -Wno-unused-parameter -O2 -fPIC -shared \
+	rm -rf $(BENCH_DIR)
+	mkdir -p $(BENCH_DIR)
+	for v in "Trivial" "TrivialAny -DRB_ANY_GUID"; do set -- $$v; \
+	  $(CC) -std=c11 -Wall -Wextra -Werror -Wno-unused-parameter -O2 -fPIC -shared $$2 \
 	    -I"$$($(PY) -c 'import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), "c-code"))')" \
-	    -o $(BENCH_DIR)/trivial/binaries/linux64/Trivial.so bench/trivial/trivial.c
-	cp bench/trivial/modelDescription.xml $(BENCH_DIR)/trivial/
-	cd $(BENCH_DIR)/trivial && $(abspath $(PY)) -m zipfile -c ../Trivial.fmu modelDescription.xml binaries
+	    -o $(BENCH_DIR)/$$1.so bench/trivial/trivial.c || exit 1; done
+	$(PY) bench/trivial/package.py $(BENCH_DIR) $(BENCH_DIR)/Trivial.so $(BENCH_DIR)/TrivialAny.so fmu/RotorBlade.fmu
 	$(PY) bench/run.py --out bench/results.json
 
 # make fuzz: cargo-fuzz (libFuzzer) on the state deserializer, the layup and airfoil parsers

@@ -38,7 +38,11 @@ sys.path.insert(0, str(ROOT / "bench"))
 import scipy_model  # noqa: E402
 
 FMU = ROOT / "fmu" / "RotorBlade.fmu"
-TRIVIAL = ROOT / "target" / "bench" / "Trivial.fmu"
+# The host-overhead references (bench/trivial/package.py): one output; nine outputs, as many as
+# RotorBlade records; RotorBlade's own modelDescription.xml over the trivial binary.
+REFERENCES = {name: ROOT / "target" / "bench" / f"{name}.fmu"
+              for name in ("Trivial", "Trivial9", "TrivialSameXML")}
+TRIVIAL = REFERENCES["Trivial"]
 RUST_BENCH = ROOT / "target" / "release" / "rotorblade-bench"
 C_BENCH = ROOT / "target" / "c_bench"
 ACCURACY = 1e-6  # of the peak |tip.w|
@@ -154,10 +158,12 @@ def fmpy_bench(repeats):
     res = {}
     # Warm-up (imports, first dlopen, page cache).
     fmpy.simulate_fmu(str(FMU), **kw)
-    fmpy.simulate_fmu(str(TRIVIAL), **kw)
-    times = {"RotorBlade": [], "Trivial": []}
-    for _ in range(repeats):  # interleaved, so drifts in machine load hit both alike
-        for name, path in (("RotorBlade", FMU), ("Trivial", TRIVIAL)):
+    runs = [("RotorBlade", FMU), *REFERENCES.items()]
+    for _name, path in REFERENCES.items():
+        fmpy.simulate_fmu(str(path), **kw)
+    times = {name: [] for name, _ in runs}
+    for _ in range(repeats):  # interleaved, so drifts in machine load hit all alike
+        for name, path in runs:
             t0 = time.perf_counter()
             r = fmpy.simulate_fmu(str(path), **kw)
             times[name].append(time.perf_counter() - t0)
@@ -165,7 +171,7 @@ def fmpy_bench(repeats):
     # Where fmpy's time goes: reading (and validating) modelDescription.xml, and the simulation
     # proper on an already-extracted FMU with its description read once.
     parts = {}
-    for name, path in (("RotorBlade", FMU), ("Trivial", TRIVIAL)):
+    for name, path in runs:
         t_md = []
         for _ in range(repeats):
             t0 = time.perf_counter()
@@ -191,6 +197,8 @@ def fmpy_bench(repeats):
     res["end_to_end_min_s"] = {k: min(v) for k, v in times.items()}
     res["parts"] = parts
     res["ratio"] = res["end_to_end_s"]["RotorBlade"] / res["end_to_end_s"]["Trivial"]
+    res["ratios_min"] = {name: res["end_to_end_min_s"]["RotorBlade"] / res["end_to_end_min_s"][name]
+                         for name in REFERENCES}
     res["ratio_simulation_only"] = (
         parts["RotorBlade"]["simulate_extracted_s"] / parts["Trivial"]["simulate_extracted_s"]
     )
@@ -226,7 +234,7 @@ def fmpy_diagnosis(repeats):
         "fmpy_step_size_changes": sum(1 for a, b in zip(hs, hs[1:]) if a != b),
         "steps": len(hs),
     }
-    for name, path in (("RotorBlade", FMU), ("Trivial", TRIVIAL)):
+    for name, path in (("RotorBlade", FMU), ("Trivial", TRIVIAL), ("Trivial9", REFERENCES["Trivial9"])):
         tmp = tempfile.mkdtemp(prefix="rb-bench-")
         try:
             fmpy.extract(str(path), tmp)
@@ -433,13 +441,19 @@ def report(results):
     ratio_min = e2m["RotorBlade"] / e2m["Trivial"]
     row("fmpy   ratio RotorBlade / trivial, end to end", f"{ratio_min:.2f} x", f"{fm['ratio']:.2f} x",
         f"<= {TARGETS['fmpy_ratio']:g} x", ratio_min <= TARGETS["fmpy_ratio"])
-    for name in ("RotorBlade", "Trivial"):
+    labels = {"Trivial9": "trivial FMU with RotorBlade's nine outputs",
+              "TrivialSameXML": "trivial binary under RotorBlade's own modelDescription.xml"}
+    for name, label in labels.items():
+        row(f"fmpy simulate_fmu, {label}", ms(e2m[name]), ms(e2e[name]))
+        row(f"fmpy   ratio RotorBlade / {name}, end to end",
+            f"{e2m['RotorBlade'] / e2m[name]:.2f} x", f"{e2e['RotorBlade'] / e2e[name]:.2f} x")
+    for name in ("RotorBlade", "Trivial", "Trivial9", "TrivialSameXML"):
         p = fm["parts"][name]
         row(f"fmpy   {name}: read + validate modelDescription.xml", "",
             ms(p["read_model_description_s"]))
         row(f"fmpy   {name}: simulate_fmu on the extracted FMU", "", ms(p["simulate_extracted_s"]))
     dg = fm["diagnosis"]
-    for name in ("RotorBlade", "Trivial"):
+    for name in ("RotorBlade", "Trivial", "Trivial9"):
         d = dg[name]
         row(f"fmpy   {name}: instantiate .. exitInitializationMode", "",
             f"{d['instantiate_initialize_s'] * 1e3:.2f} ms")

@@ -1,6 +1,9 @@
 /* The host-overhead reference FMU of `make bench`: one state x, dx/dt = -x by explicit Euler,
- * one Real output (value reference 0), FMI 2.0 Co-Simulation only. Everything else is a stub.
- * Built by the Makefile against the FMI 2 headers fmpy ships (fmpy/c-code). */
+ * FMI 2.0 Co-Simulation only. Everything else is a stub. Every Real value reference reads x,
+ * so one binary serves three descriptions (see bench/README.md): one output (Trivial), nine
+ * outputs like RotorBlade's (Trivial9), and RotorBlade's own modelDescription.xml
+ * (TrivialSameXML, built with -DRB_ANY_GUID). Built by the Makefile against the FMI 2 headers
+ * fmpy ships (fmpy/c-code). */
 #include <stdlib.h>
 #include <string.h>
 
@@ -18,9 +21,10 @@ fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean on, size_t n, const 
 
 fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, fmi2String res,
                               const fmi2CallbackFunctions *cb, fmi2Boolean vis, fmi2Boolean log) {
-    if (type != fmi2CoSimulation || !guid ||
-        strcmp(guid, "{7c4e1f0a-2b6d-4f3e-9a51-0d8c2e6b9f17}") != 0)
-        return NULL;
+    if (type != fmi2CoSimulation || !guid) return NULL;
+#ifndef RB_ANY_GUID
+    if (strcmp(guid, "{7c4e1f0a-2b6d-4f3e-9a51-0d8c2e6b9f17}") != 0) return NULL;
+#endif
     Trivial *m = calloc(1, sizeof *m);
     if (m) m->x = 1.0;
     return m;
@@ -42,10 +46,8 @@ fmi2Status fmi2Reset(fmi2Component c) {
 }
 
 fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Real v[]) {
-    for (size_t i = 0; i < n; ++i) {
-        if (vr[i] != 0) return fmi2Error;
-        v[i] = ((Trivial *)c)->x;
-    }
+    (void)vr;
+    for (size_t i = 0; i < n; ++i) v[i] = ((Trivial *)c)->x;
     return fmi2OK;
 }
 fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n,
