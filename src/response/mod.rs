@@ -458,7 +458,7 @@ impl Response {
         let c = &fe.config;
         // The quasi-static residual needs K⁻¹; K is positive definite unless the blade
         // diverges (a strongly negative propeller-moment term).
-        let chol = fe.stiffness.clone().cholesky().ok_or_else(|| {
+        let chol = fe.static_solver().map_err(|_| {
             ResponseError(
                 "the stiffness matrix is not positive definite (static divergence): no static response".into(),
             )
