@@ -458,7 +458,7 @@ impl Response {
         let c = &fe.config;
         // The quasi-static residual needs K⁻¹; K is positive definite unless the blade
         // diverges (a strongly negative propeller-moment term).
-        let chol = fe.static_solver().map_err(|_| {
+        let k_inv = fe.static_solver().map_err(|_| {
             ResponseError(
                 "the stiffness matrix is not positive definite (static divergence): no static response".into(),
             )
@@ -494,7 +494,7 @@ impl Response {
             .aero_damping
             .then(|| AeroDamping::new(fe, &shapes, load.k, load.arm));
         let residual_out = [0, 1, 2].map(|k| {
-            let mut r = chol.solve(&basis[k]);
+            let mut r = k_inv.solve(&basis[k]);
             for (i, phi) in shapes.iter().enumerate() {
                 r.axpy(-modal_load[i][k] / (w[i] * w[i]), phi, 1.0);
             }
@@ -863,7 +863,6 @@ impl Response {
     /// The `order`-th time derivative of the outputs at time `t` (inputs held; `order` ≤ 3),
     /// exact: every output is a linear functional of qᵢ, q̇ᵢ, q̈ᵢ and of the load coefficients
     /// cₖ(t) and their derivatives (see [`Response::time_derivatives`]).
-    #[allow(clippy::needless_range_loop)]
     pub fn output_derivatives(&self, t: f64, order: usize) -> ResponseOutputs {
         let order = order.min(MAX_ORDER);
         if order == 0 && self.aero.is_none() {
@@ -889,24 +888,10 @@ impl Response {
                 ck[r][k] = (0..3).map(|j| coeff[j][0] * zd[r][j]).sum();
             }
         }
-        // The common case (values, no aerodynamic damping) without the derivative table.
-        let y = (order > 0 || self.aero.is_some()).then(|| self.time_derivatives(&zt, order));
+        let y = self.time_derivatives(&zt, order);
         let mut sums = Sums::default();
-        let z0 = zt[0];
         for (i, m) in self.mode_out.iter().enumerate() {
-            let (q, v, acc) = match &y {
-                Some(y) => (y[order][i], y[order + 1][i], y[order + 2][i]),
-                None => {
-                    let (x, f, wi) = (&self.x[i], &self.forcing[i], self.w[i]);
-                    let p = f[0][0] + f[1][0] * z0[1] + f[2][0] * z0[2];
-                    (
-                        x[0],
-                        x[1],
-                        p - 2.0 * self.damping * wi * x[1] - wi * wi * x[0],
-                    )
-                }
-            };
-            sums.add(m, q, v, acc);
+            sums.add(m, y[order][i], y[order + 1][i], y[order + 2][i]);
         }
         // The quasi-static residual moves with the load coefficients.
         for (k, r) in self.residual_out.iter().enumerate() {
@@ -914,7 +899,7 @@ impl Response {
         }
         let mut lift: f64 = (0..3).map(|k| ck[0][k] * self.span[k]).sum();
         let mut lift_moment: f64 = (0..3).map(|k| ck[0][k] * self.span_moment(k)).sum();
-        if let (Some(aero), Some(y)) = (&self.aero, &y) {
+        if let Some(aero) = &self.aero {
             // dʳ/dtʳ of −Σⱼ (L₀ⱼ + V∞ sin ψ L₁ⱼ) q̇ⱼ, by Leibniz.
             let v = self.inputs.v_inf;
             let mut binom = 1.0;
@@ -997,8 +982,9 @@ mod tests {
     use super::RESYNC;
     use crate::model::{Inputs, Model, Parameters};
 
-    /// The folded output map against the plain sums over modes and residual shapes (the
-    /// general path, a different order of the same arithmetic): equal to rounding, with a
+    /// The folded output map against the general path (the sums over modes and residual
+    /// shapes, accelerations from the derivative table of the modal equations, residual
+    /// coefficients from the z-derivative table): equal to rounding, with a
     /// non-zero state, a gust (sin ψ) and interpolated inputs (moving load coefficients).
     #[test]
     fn output_map_equals_the_sums() {
