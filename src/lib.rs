@@ -6,6 +6,7 @@ pub mod fmi;
 #[doc(hidden)]
 pub mod fuzzing;
 pub mod model;
+mod numeric;
 pub mod response;
 pub mod section;
 pub mod structure;

@@ -85,6 +85,7 @@
 
 use super::geometry::AirfoilSection;
 use super::polygon::{contains_point, signed_area};
+use crate::numeric::dot;
 use spade::{
     AngleLimit, ConstrainedDelaunayTriangulation, Point2, RefinementParameters, Triangulation,
 };
@@ -935,27 +936,6 @@ impl IncompleteCholesky {
             }
         }
     }
-}
-
-/// Σ aᵢbᵢ over the common length, in four independent partial sums (so that the compiler
-/// can vectorise it; the factorisation spends its time here).
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let n = a.len().min(b.len());
-    let (a, b) = (&a[..n], &b[..n]);
-    let mut s = [0.0; 4];
-    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
-    let tail: f64 = ca
-        .remainder()
-        .iter()
-        .zip(cb.remainder())
-        .map(|(x, y)| x * y)
-        .sum();
-    for (x, y) in ca.zip(cb) {
-        for k in 0..4 {
-            s[k] += x[k] * y[k];
-        }
-    }
-    (s[0] + s[1]) + (s[2] + s[3]) + tail
 }
 
 /// Envelope Cholesky factor L (A = L Lᵀ) of a symmetric matrix: row i holds the columns

@@ -151,6 +151,7 @@
 //! [`StaticSolver::solve`] solves `K u = f` by forward and back substitution
 //! and refines `u` with the compensated residual `f − K u`.
 
+use crate::numeric::dot;
 use std::fmt;
 
 use nalgebra::{DMatrix, DVector, SymmetricTridiagonal};
@@ -1907,24 +1908,6 @@ impl Basis {
         self.push_scaled(w, mw, 1.0 / norm);
         true
     }
-}
-
-/// `aᵀ b` with four partial sums (vectorisable).
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
-    let tail: f64 = ca
-        .remainder()
-        .iter()
-        .zip(cb.remainder())
-        .map(|(x, y)| x * y)
-        .sum();
-    let mut acc = [0.0; 4];
-    for (x, y) in ca.zip(cb) {
-        for l in 0..4 {
-            acc[l] += x[l] * y[l];
-        }
-    }
-    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 /// One classical Gram–Schmidt pass in the `M` inner product:
