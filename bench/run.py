@@ -519,8 +519,11 @@ def report(results):
             if "Modes::solve" not in r["name"] or r["modes"] > 10:
                 acc += r["min_ns"]
     rest = max(total - acc, 0.0)
-    add(f"  {'rest: trim, Response::new (Cholesky of K, functionals)':<52} {fmt_ns(rest):>11}  "
+    add(f"  {'rest: trim, Response::new (banded K solves, functionals)':<52} {fmt_ns(rest):>11}  "
         f"{100 * rest / total:5.1f} %")
+    for r in rs["records"]:
+        if r["group"] == "eigen_growth":
+            add(f"  finer meshes: {r['name']:<38} {fmt_ns(r['min_ns']):>11}")
     add("")
     add("Targets (issue 7):")
     lines.extend(targets)

@@ -194,6 +194,19 @@ fn bench_phases(h: &mut Harness, dt: f64) {
             },
         );
     }
+    // How the eigenproblem grows with the mesh (Lanczos on the banded pencil).
+    for elements in [200, 400] {
+        let fine = model(elements, n);
+        let fe = fine.fe();
+        h.run(
+            "eigen_growth",
+            format!("Modes::solve, {n} modes of {} DOFs", fe.n_dofs()),
+            (elements, n),
+            || {
+                black_box(Modes::solve(black_box(fe), n as usize).expect("modes"));
+            },
+        );
+    }
     // The step's two halves.
     let mut m = model(e, n);
     h.run("step_phase", format!("step({dt:e}) alone"), (e, n), || {
