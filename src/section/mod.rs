@@ -418,7 +418,7 @@ impl SectionInputs {
             let fe_torsion = match self.torsion {
                 TorsionModel::ThinWall => None,
                 TorsionModel::Fe => {
-                    let g_core = e_core / (2.0 * (1.0 + self.core_nu));
+                    let g_core = self.core_shear_modulus(e_core);
                     // Two or more elements through the shell and at least 270 along the chord
                     // (0.06 % from the converged value at the Bo 105's 1 mm; torsion.rs).
                     let size = (self.shell_thickness / 2.0).min(self.chord / 270.0);
@@ -500,6 +500,11 @@ impl SectionInputs {
         }
     }
 
+    /// Eq. 12: the core's shear modulus from its modulus and the common ν.
+    fn core_shear_modulus(&self, e_core: f64) -> f64 {
+        e_core / (2.0 * (1.0 + self.core_nu))
+    }
+
     /// Eq. 4: area-weighted core modulus.
     fn core_modulus(&self, a_r: f64, a_h: f64) -> f64 {
         (self.rohacell.e * a_r + self.honeycomb.e * a_h) / (a_r + a_h)
@@ -523,7 +528,7 @@ impl SectionInputs {
             + e_shell * g.a_shell * d_shell * d_shell
             + e_core * (g.i_core + a_core * d_core * d_core);
         // Eqs. 12–13.
-        let g_core = e_core / (2.0 * (1.0 + self.core_nu));
+        let g_core = self.core_shear_modulus(e_core);
         let gj = g_shell * g.gamma_shell + g_core * g.gamma_core;
         // Eq. 15.
         let mass = self.shell_density * g.a_shell
