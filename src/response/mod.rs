@@ -41,14 +41,8 @@ use crate::structure::fem::{FeModel, Modes};
 use aero_damping::AeroDamping;
 use nalgebra::{DVector, SMatrix, SVector};
 
-/// Five-point Gauss–Legendre rule on [0, 1]: (abscissa, weight).
-pub(crate) const GAUSS5: [(f64, f64); 5] = [
-    (0.046_910_077_030_668, 0.118_463_442_528_095),
-    (0.230_765_344_947_158, 0.239_314_335_249_683),
-    (0.5, 0.284_444_444_444_444),
-    (0.769_234_655_052_842, 0.239_314_335_249_683),
-    (0.953_089_922_969_332, 0.118_463_442_528_095),
-];
+/// Five-point Gauss–Legendre rule on [0, 1]: (abscissa, weight), the finite elements' own.
+pub(crate) use crate::structure::fem::GAUSS as GAUSS5;
 
 /// The linear functionals the outputs are made of, evaluated on one displacement shape.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -79,7 +73,7 @@ impl Functionals {
             ..Default::default()
         };
         let h = fe.mesh.element_length();
-        let i_sc = s.polar_inertia + s.mass * s.offset * s.offset;
+        let i_sc = s.inertia_about_shear_centre();
         for e in 0..fe.mesh.n_elements() {
             let xa = fe.mesh.nodes()[e];
             for &(xi, wt) in &GAUSS5 {

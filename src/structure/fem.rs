@@ -163,7 +163,7 @@ pub const DEFAULT_ELEMENTS: usize = 40;
 pub const MAX_ELEMENTS: usize = 400;
 
 /// Gauss–Legendre points and weights on `[0, 1]` (5 points, exact to degree 9).
-const GAUSS: [(f64, f64); 5] = [
+pub(crate) const GAUSS: [(f64, f64); 5] = [
     (0.046_910_077_030_668_004, 0.118_463_442_528_094_54),
     (0.230_765_344_947_158_45, 0.239_314_335_249_683_23),
     (0.5, 0.284_444_444_444_444_45),
@@ -278,6 +278,11 @@ fn non_negative(name: &'static str, value: f64) -> Result<(), StructureError> {
 }
 
 impl BeamSection {
+    /// Mass moment of inertia per length about the shear centre, `I_cg + m e²`, kg m.
+    pub fn inertia_about_shear_centre(&self) -> f64 {
+        self.polar_inertia + self.mass * self.offset * self.offset
+    }
+
     /// Checks that every property is finite and `EI, GJ, m, I_cg > 0`.
     ///
     /// # Errors
@@ -512,7 +517,7 @@ impl FeModel {
         let h = mesh.element_length();
         let s = section;
         let (l, r0, om2) = (config.length, config.root_offset, config.omega.powi(2));
-        let i_sc = s.polar_inertia + s.mass * s.offset * s.offset;
+        let i_sc = s.inertia_about_shear_centre();
         let k_prop = s.inertia_difference * om2 * (2.0 * config.pitch).cos();
         let c_coef = s.mass * s.offset * om2 * config.pitch.cos();
 
@@ -643,9 +648,10 @@ impl FeModel {
         let nodes = &self.mesh.nodes;
         for (i, &x) in nodes.iter().enumerate().skip(1) {
             let (wv, ws) = w(x);
-            u[4 * i - 3] = wv;
-            u[4 * i - 2] = ws;
-            u[4 * i - 1] = theta(x);
+            let free = |dof: Option<usize>| dof.expect("nodes past the root are free");
+            u[free(self.mesh.w_dof(i))] = wv;
+            u[free(self.mesh.slope_dof(i))] = ws;
+            u[free(self.mesh.theta_dof(i))] = theta(x);
         }
         for e in 0..self.mesh.n_elements() {
             u[self.mesh.mid_theta_dof(e)] = theta(0.5 * (nodes[e] + nodes[e + 1]));
@@ -1617,7 +1623,7 @@ impl Pencil {
         let (kb, mb) = (kb.widened(b), mb.widened(b));
         let s = &model.section;
         let om2 = model.config.omega.powi(2);
-        let i_sc = s.polar_inertia + s.mass * s.offset * s.offset;
+        let i_sc = s.inertia_about_shear_centre();
         let mut sigma = 0.0;
         let mut next_sigma = 1.0 + om2 * (1.0 + s.inertia_difference.abs() / i_sc);
         let chol = loop {
