@@ -240,6 +240,15 @@ impl Instance {
         Status::Ok
     }
 
+    /// The input rates in force: the model's once it is built and current (a rotor-speed
+    /// change clears them there), else the ones waiting for initialization.
+    fn rates(&self) -> [f64; 3] {
+        match self.model.as_ref().filter(|_| !self.dirty) {
+            Some(m) => m.input_rates(),
+            None => self.input_rates,
+        }
+    }
+
     /// Build the model from the current parameters if they changed.
     fn ensure_model(&mut self) -> Result<(), Status> {
         if self.dirty || self.model.is_none() {
@@ -502,14 +511,12 @@ impl Instance {
                     let mut inputs = self.inputs;
                     set(&mut inputs, value);
                     // A new value cancels that input's derivative (set again after it).
-                    let mut rates = self.input_rates;
+                    let mut rates = self.rates();
                     if let Some(k) = input_index(&v.name) {
                         rates[k] = 0.0;
                     }
                     let result = match self.model.as_mut().filter(|_| !self.dirty) {
-                        Some(model) => model
-                            .set_inputs(inputs)
-                            .and_then(|()| model.set_input_rates(rates)),
+                        Some(model) => model.set_inputs_and_rates(inputs, rates),
                         None => Ok(()),
                     };
                     if let Err(e) = result {
@@ -827,7 +834,7 @@ impl Instance {
                 "{F}: a Co-Simulation function called on a Model Exchange instance"
             ));
         }
-        let mut rates = self.input_rates;
+        let mut rates = self.rates();
         for ((vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
             let v = match self.variable(F, *vr, BaseType::Real) {
                 Ok(v) => v,
@@ -980,6 +987,7 @@ impl Instance {
             state: self.state,
             params: self.params.clone(),
             inputs: self.inputs,
+            input_rates: self.rates(),
             start_time: self.start_time,
             model: self.model.clone(),
             dirty: self.dirty,
@@ -1023,6 +1031,7 @@ impl Instance {
         self.state = s.state;
         self.params = s.params.clone();
         self.inputs = s.inputs;
+        self.input_rates = s.input_rates;
         self.start_time = s.start_time;
         self.model = s.model.clone();
         self.dirty = s.dirty;

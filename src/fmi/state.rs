@@ -21,7 +21,8 @@ use crate::model::{Inputs, Model, Parameters};
 use crate::response::Azimuth;
 
 const MAGIC: &[u8; 4] = b"RBFS";
-/// 2: the carried azimuth (sin ψ, cos ψ, age) follows the modal pairs.
+/// 2: the input rates follow the inputs; the model block holds the inputs it was derived at
+/// and, after the modal pairs, the carried azimuth (sin ψ, cos ψ, age).
 const VERSION: u32 = 2;
 
 /// Everything an instance holds, as fmi2GetFMUstate copies it.
@@ -33,6 +34,8 @@ pub struct Snapshot {
     pub params: Parameters,
     /// Inputs.
     pub inputs: Inputs,
+    /// Rates of the inputs (fmi2SetRealInputDerivatives), in the order of `inputs`.
+    pub input_rates: [f64; 3],
     /// Start time of the experiment.
     pub start_time: f64,
     /// The model (None before initialization).
@@ -85,7 +88,10 @@ impl Snapshot {
             self.inputs.collective,
             self.inputs.v_inf,
             self.inputs.inflow_delta,
-        ] {
+        ]
+        .into_iter()
+        .chain(self.input_rates)
+        {
             p.extend_from_slice(&v.to_le_bytes());
         }
         for var in variables()
@@ -109,6 +115,10 @@ impl Snapshot {
             Some(m) => {
                 p.push(1);
                 p.extend_from_slice(&m.time().to_le_bytes());
+                let t = m.trim_inputs();
+                for v in [t.collective, t.v_inf, t.inflow_delta] {
+                    p.extend_from_slice(&v.to_le_bytes());
+                }
                 let pairs: Vec<(f64, f64)> = m.response().state().collect();
                 p.extend_from_slice(&(pairs.len() as u32).to_le_bytes());
                 for (q, v) in pairs {
@@ -166,6 +176,7 @@ impl Snapshot {
             v_inf: r.f64()?,
             inflow_delta: r.f64()?,
         };
+        let input_rates = [r.f64()?, r.f64()?, r.f64()?];
         let mut params = Parameters::default();
         for var in variables()
             .iter()
@@ -190,6 +201,11 @@ impl Snapshot {
             0 => None,
             1 => {
                 let time = r.f64()?;
+                let trim_inputs = Inputs {
+                    collective: r.f64()?,
+                    v_inf: r.f64()?,
+                    inflow_delta: r.f64()?,
+                };
                 let n = r.u32()? as usize;
                 if n > 100_000 {
                     return Err(format!("FMU state: {n} modal pairs is implausible"));
@@ -204,8 +220,12 @@ impl Snapshot {
                     cos: r.f64()?,
                     age: r.u32()?,
                 };
-                let mut m = Model::new(params.clone(), inputs, start_time)
+                // Rebuilt at the inputs it was derived at (the trim depends on them), then
+                // moved to the current inputs and rates.
+                let mut m = Model::new(params.clone(), trim_inputs, start_time)
                     .map_err(|e| format!("FMU state: rebuilding the model: {e}"))?;
+                m.set_inputs_and_rates(inputs, input_rates)
+                    .map_err(|e| format!("FMU state: {e}"))?;
                 m.restore(time, &pairs, azimuth).map_err(|e| e.0)?;
                 Some(m)
             }
@@ -218,6 +238,7 @@ impl Snapshot {
             state,
             params,
             inputs,
+            input_rates,
             start_time,
             model,
             dirty,
@@ -274,26 +295,42 @@ mod tests {
             ..Inputs::default()
         };
         let mut m = Model::new(params.clone(), inputs, 0.0).unwrap();
+        m.set_input_rates([0.02, 3.0, -0.1]).unwrap();
         for _ in 0..37 {
             m.step(1e-3).unwrap();
         }
         Snapshot {
             state: State::StepComplete,
             params,
-            inputs,
+            inputs: *m.inputs(),
+            input_rates: m.input_rates(),
             start_time: 0.0,
             model: Some(m),
             dirty: false,
         }
     }
 
-    /// Every state, Model Exchange's included, survives the byte format.
+    /// Every state, Model Exchange's included, has the one-byte code of the published format
+    /// (written out here, not read from `STATES`): codes stay stable across versions.
     #[test]
     fn every_state_code_round_trips() {
-        for s in STATES {
-            assert_eq!(state_from(state_code(s)), Some(s));
+        let wire = [
+            (State::Instantiated, 0),
+            (State::InitializationMode, 1),
+            (State::StepComplete, 2),
+            (State::StepFailed, 3),
+            (State::StepCanceled, 4),
+            (State::Terminated, 5),
+            (State::Error, 6),
+            (State::EventMode, 7),
+            (State::ContinuousTimeMode, 8),
+        ];
+        assert_eq!(STATES.len(), wire.len());
+        for (s, code) in wire {
+            assert_eq!(state_code(s), code, "{s:?}");
+            assert_eq!(state_from(code), Some(s));
         }
-        assert_eq!(state_from(STATES.len() as u8), None);
+        assert_eq!(state_from(wire.len() as u8), None);
     }
 
     #[test]
@@ -303,9 +340,17 @@ mod tests {
         let back = Snapshot::deserialize(&bytes).unwrap();
         assert_eq!(back.params, s.params);
         assert_eq!(back.inputs, s.inputs);
-        let (a, b) = (s.model.unwrap(), back.model.unwrap());
+        assert_eq!(back.input_rates, s.input_rates);
+        let (mut a, mut b) = (s.model.unwrap(), back.model.unwrap());
         assert_eq!(a.time(), b.time());
         assert_eq!(a.outputs(), b.outputs());
+        // The inputs keep moving along their rates after the restore.
+        for _ in 0..20 {
+            a.step(1e-3).unwrap();
+            b.step(1e-3).unwrap();
+            assert_eq!(a.outputs(), b.outputs());
+            assert_eq!(a.inputs(), b.inputs());
+        }
     }
 
     #[test]

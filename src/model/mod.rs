@@ -399,6 +399,9 @@ impl Parameters {
 pub struct Model {
     params: Parameters,
     inputs: Inputs,
+    /// The inputs the derivation (trim, and the beam at the trim pitch) was made at: those of
+    /// initialization or of the last rotor-speed change.
+    trim_inputs: Inputs,
     derived: Derived,
     fe: FeModel,
     modes: Modes,
@@ -435,6 +438,7 @@ impl Model {
         Ok(Model {
             params,
             inputs,
+            trim_inputs: inputs,
             derived,
             fe,
             modes,
@@ -626,24 +630,28 @@ impl Model {
 
     /// Set the inputs (held over the next step); clears the input rates.
     pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), ModelError> {
-        validate_inputs(&inputs)?;
-        self.inputs = inputs;
-        self.input_rates = [0.0; 3];
-        self.response
-            .set_load(&Self::load(&self.params, &self.derived, &self.inputs));
-        Ok(())
+        self.set_inputs_and_rates(inputs, [0.0; 3])
     }
 
     /// Rates (first time derivatives) of (`rotor.collective`, `aero.V_inf`,
     /// `aero.inflow_delta`): the inputs move linearly over the following steps, integrated
     /// exactly (fmi2SetRealInputDerivatives).
     pub fn set_input_rates(&mut self, rates: [f64; 3]) -> Result<(), ModelError> {
-        for (name, r) in ["rotor.collective", "aero.V_inf", "aero.inflow_delta"]
-            .iter()
-            .zip(rates)
-        {
-            check(&format!("der({name})"), r, true, "must be finite")?;
+        self.set_inputs_and_rates(self.inputs, rates)
+    }
+
+    /// The inputs and their rates at once (one rebuild of the load).
+    pub fn set_inputs_and_rates(
+        &mut self,
+        inputs: Inputs,
+        rates: [f64; 3],
+    ) -> Result<(), ModelError> {
+        validate_inputs(&inputs)?;
+        if let Some(k) = rates.iter().position(|r| !r.is_finite()) {
+            let name = ["rotor.collective", "aero.V_inf", "aero.inflow_delta"][k];
+            check(&format!("der({name})"), rates[k], true, "must be finite")?;
         }
+        self.inputs = inputs;
         self.input_rates = rates;
         self.response.set_load(&Self::load_with_rates(
             &self.params,
@@ -652,6 +660,18 @@ impl Model {
             rates,
         ));
         Ok(())
+    }
+
+    /// The inputs the trim and the beam were derived at ([`Model::new`]'s, or the current
+    /// ones at the last [`Model::set_omega`]): a model rebuilt from them derives the same.
+    pub fn trim_inputs(&self) -> &Inputs {
+        &self.trim_inputs
+    }
+
+    /// The rates the inputs move along (zero unless set by [`Model::set_input_rates`]; a
+    /// rotor-speed change clears them).
+    pub fn input_rates(&self) -> [f64; 3] {
+        self.input_rates
     }
 
     /// Directional derivative d/dε of `eval(model)` along `seed` over `knowns` (inputs and
@@ -741,6 +761,7 @@ impl Model {
         self.modes = modes;
         self.response = response;
         self.params = params;
+        self.trim_inputs = self.inputs;
         self.input_rates = [0.0; 3];
         Ok(())
     }
@@ -761,10 +782,16 @@ impl Model {
         self.response.step(self.time, dt);
         self.time += dt;
         if self.input_rates != [0.0; 3] {
-            // The inputs stand at their values at the end of the step.
+            // The inputs stand at their values at the end of the step, and so does the load.
             self.inputs.collective += self.input_rates[0] * dt;
             self.inputs.v_inf += self.input_rates[1] * dt;
             self.inputs.inflow_delta += self.input_rates[2] * dt;
+            self.response.set_load(&Self::load_with_rates(
+                &self.params,
+                &self.derived,
+                &self.inputs,
+                self.input_rates,
+            ));
         }
         Ok(())
     }

@@ -708,8 +708,9 @@ impl Response {
         Ok(())
     }
 
-    /// Advance from time `t` by `h`, the inputs held (or moving along their rates, after
-    /// which they stand at their values at t + h).
+    /// Advance from time `t` by `h`, the inputs held (or moving along their rates over the
+    /// step). With rates, the caller then sets the load at t + h ([`Response::set_load`]):
+    /// the model owns the inputs and moves them once (`Model::step`).
     pub fn step(&mut self, t: f64, h: f64) {
         if let Some(aero) = self.aero.as_mut() {
             aero.prepare(h, &self.w, self.damping, self.omega, &self.modal_load);
@@ -738,10 +739,6 @@ impl Response {
                         + p[12 + r] * z4;
                 }
             }
-        }
-        if self.interpolated {
-            let next = self.inputs.advanced(h);
-            self.set_load(&next);
         }
         // The outputs at t + h and the next step start there (t + h, the same expression as
         // the model's clock): carry (sin ψ, cos ψ) by the rotation through Ωh.

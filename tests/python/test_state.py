@@ -92,3 +92,43 @@ def test_corrupted_state_is_refused(slave):
             fmu.deSerializeFMUstate(bad)
     # Still usable.
     run(fmu, vr, 0.01, 0.02)
+
+
+def test_serialized_state_keeps_input_ramps(slave):
+    """Inputs moving along fmi2SetRealInputDerivatives rates, after a runtime input change
+    (the trim was made at the initial inputs): the restored copy continues identically."""
+    make, vr = slave
+    fmu = make()
+    start(fmu)
+    fmu.setReal([vr["aero.V_inf"]], [1.0])
+    fmu.setRealInputDerivatives([vr["aero.V_inf"], vr["rotor.collective"]], [1, 1], [5.0, 0.01])
+    run(fmu, vr, 0.0, 0.3)
+    state = fmu.getFMUstate()
+    data = fmu.serializeFMUstate(state)
+    fmu.freeFMUstate(state)
+    first = run(fmu, vr, 0.3, 0.6)
+
+    other = make()
+    start(other)
+    restored = other.deSerializeFMUstate(data)
+    other.setFMUstate(restored)
+    other.freeFMUstate(restored)
+    second = run(other, vr, 0.3, 0.6)
+    assert first == second
+    # The ramp went on in both: V_inf = 1 + 5 * 0.6.
+    assert other.getReal([vr["aero.V_inf"]])[0] == pytest.approx(4.0, rel=1e-12)
+
+
+def test_rotor_speed_change_stops_input_ramps(slave):
+    """A tunable rotor-speed change clears the input rates (Model::set_omega); setting another
+    input afterwards must not bring the old ramp back."""
+    make, vr = slave
+    fmu = make()
+    start(fmu)
+    fmu.setRealInputDerivatives([vr["aero.V_inf"]], [1], [10.0])
+    run(fmu, vr, 0.0, 0.01)
+    fmu.setReal([vr["rotor.omega"]], [40.0])
+    v = fmu.getReal([vr["aero.V_inf"]])[0]
+    fmu.setReal([vr["rotor.collective"]], [0.01])
+    run(fmu, vr, 0.01, 0.05)
+    assert fmu.getReal([vr["aero.V_inf"]])[0] == v
