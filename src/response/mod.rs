@@ -540,7 +540,7 @@ impl Response {
                 v_root: [mv[4], mv[5], mv[6]],
             });
         }
-        r.set_load(load);
+        r.rebuild_load(load);
         Ok(r)
     }
 
@@ -563,8 +563,16 @@ impl Response {
         }
     }
 
-    /// New held inputs for the next steps.
+    /// New held inputs for the next steps (nothing to do when they are the ones in use: a
+    /// co-simulation master sets every input before every step).
     pub fn set_load(&mut self, load: &LoadInputs) {
+        if *load != self.inputs {
+            self.rebuild_load(load);
+        }
+    }
+
+    /// The load coefficients, modal forcing and output rows of `load`.
+    fn rebuild_load(&mut self, load: &LoadInputs) {
         self.inputs = *load;
         self.load = load.coefficients(self.omega, self.r0);
         self.interpolated = load.rates.iter().any(|r| *r != 0.0);
