@@ -616,15 +616,13 @@ impl Model {
         self.response.accelerations(self.time, &mut dv[..n]);
     }
 
-    /// Model Exchange: the time derivative of (qᵢ, q̇ᵢ), zero past `solver.modes`.
-    pub fn modal_derivative(&self, i: usize) -> (f64, f64) {
+    /// Model Exchange: q̈ᵢ of mode `i` at the current state, inputs held (zero past
+    /// `solver.modes`; q̇ᵢ is [`Model::modal_state`]'s second).
+    pub fn modal_acceleration(&self, i: usize) -> f64 {
         if i < self.response.n_modes() {
-            (
-                self.modal_state(i).1,
-                self.response.acceleration(self.time, i),
-            )
+            self.response.acceleration(self.time, i)
         } else {
-            (0.0, 0.0)
+            0.0
         }
     }
 

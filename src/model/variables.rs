@@ -1031,7 +1031,7 @@ fn states(t: &mut Table) {
             Variability::Continuous,
             "1/s",
             format!("time derivative of modes.q[{}]", i + 1),
-            Access::Local(|m, i| m.modal_derivative(i).0, i),
+            Access::Local(|m, i| m.modal_state(i).1, i),
         )
         .derivative_of = Some(first + i as u32);
     }
@@ -1042,7 +1042,7 @@ fn states(t: &mut Table) {
             Variability::Continuous,
             "1/s2",
             format!("time derivative of modes.q_dot[{}]", i + 1),
-            Access::Local(|m, i| m.modal_derivative(i).1, i),
+            Access::Local(|m, i| m.modal_acceleration(i), i),
         )
         .derivative_of = Some(first + (MAX_MODES + i) as u32);
     }
