@@ -464,7 +464,8 @@ fn render(guid: &str) -> String {
 }
 
 /// FNV-1a, 64-bit, for a deterministic GUID (no cryptographic claim).
-fn fnv1a(bytes: &[u8], seed: u64) -> u64 {
+/// 64-bit FNV-1a of `bytes`, its offset basis XOR `seed` (0: the standard hash).
+pub(crate) fn fnv1a(bytes: &[u8], seed: u64) -> u64 {
     let mut h = 0xcbf29ce484222325u64 ^ seed;
     for b in bytes {
         h ^= *b as u64;

@@ -15,6 +15,7 @@
 //! deterministic) and restores time and modal state; a truncated, corrupted or foreign buffer
 //! is an error that says what is wrong.
 
+use super::description::fnv1a;
 use super::instance::State;
 use crate::model::variables::{Access, Causality, variables};
 use crate::model::{Inputs, Model, Parameters};
@@ -42,15 +43,6 @@ pub struct Snapshot {
     pub model: Option<Model>,
     /// Parameters changed since the model was built.
     pub dirty: bool,
-}
-
-fn fnv1a(bytes: &[u8]) -> u64 {
-    let mut h = 0xcbf29ce484222325u64;
-    for b in bytes {
-        h ^= *b as u64;
-        h = h.wrapping_mul(0x100000001b3);
-    }
-    h
 }
 
 /// Every state, in the order of its one-byte code.
@@ -137,7 +129,7 @@ impl Snapshot {
         out.extend_from_slice(&VERSION.to_le_bytes());
         out.extend_from_slice(&(p.len() as u64).to_le_bytes());
         out.extend_from_slice(&p);
-        out.extend_from_slice(&fnv1a(&p).to_le_bytes());
+        out.extend_from_slice(&fnv1a(&p, 0).to_le_bytes());
         out
     }
 
@@ -161,7 +153,7 @@ impl Snapshot {
         }
         let payload = &bytes[16..bytes.len() - 8];
         let sum = u64::from_le_bytes(bytes[bytes.len() - 8..].try_into().expect("8 bytes"));
-        if sum != fnv1a(payload) {
+        if sum != fnv1a(payload, 0) {
             return Err("FMU state checksum mismatch: the buffer is corrupted".into());
         }
         let mut r = Reader {
