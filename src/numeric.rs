@@ -1,4 +1,4 @@
-//! Small numeric kernels shared by the section and structure solvers.
+//! Small numeric kernels and checks shared by the section, structure and model layers.
 
 /// Σ aᵢbᵢ over the common length, in four independent partial sums (so that the compiler can
 /// vectorise it): `(s₀ + s₁) + (s₂ + s₃) + tail`. The sparse and banded factorisations and the
@@ -20,4 +20,14 @@ pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
         }
     }
     (s[0] + s[1]) + (s[2] + s[3]) + tail
+}
+
+/// `Ok` if `value` is finite and `ok` holds, else the message `"{name} = {value}: {what}"`
+/// (every input error names the variable and the value).
+pub(crate) fn require(name: &str, value: f64, ok: bool, what: &str) -> Result<(), String> {
+    if value.is_finite() && ok {
+        Ok(())
+    } else {
+        Err(format!("{name} = {value}: {what}"))
+    }
 }

@@ -18,6 +18,10 @@ use std::fmt;
 /// small-angle assumption no longer hold.
 pub const MAX_TRIM_PITCH: f64 = 0.35;
 
+/// How input errors state the [`MAX_TRIM_PITCH`] range (a constant: inputs are checked on
+/// every set).
+pub const PITCH_RANGE: &str = "must lie within ±0.35 rad (linear unstalled lift)";
+
 /// Blade-element parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BladeElement {
@@ -123,6 +127,11 @@ impl std::error::Error for AeroError {}
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_pitch_range_message_states_the_limit() {
+        assert!(PITCH_RANGE.contains(&format!("±{MAX_TRIM_PITCH} rad")));
+    }
 
     fn bo105() -> BladeElement {
         BladeElement {

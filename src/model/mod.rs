@@ -253,11 +253,7 @@ impl From<aero::AeroError> for ModelError {
 }
 
 fn check(name: &str, value: f64, ok: bool, what: &str) -> Result<(), ModelError> {
-    if value.is_finite() && ok {
-        Ok(())
-    } else {
-        Err(ModelError(format!("{name} = {value}: {what}")))
-    }
+    crate::numeric::require(name, value, ok, what).map_err(ModelError)
 }
 
 impl Parameters {
@@ -285,7 +281,7 @@ impl Parameters {
             "rotor.pitch_base",
             self.pitch_base,
             self.pitch_base.abs() <= aero::MAX_TRIM_PITCH,
-            "must lie within ±0.35 rad (linear unstalled lift)",
+            aero::PITCH_RANGE,
         )?;
         check("rotor.azimuth", self.azimuth, true, "must be finite")?;
         check("aero.rho", self.rho, self.rho > 0.0, "must be positive")?;
@@ -826,7 +822,7 @@ fn validate_inputs(inputs: &Inputs) -> Result<(), ModelError> {
         "rotor.collective",
         inputs.collective,
         inputs.collective.abs() <= aero::MAX_TRIM_PITCH,
-        "must lie within ±0.35 rad (linear unstalled lift)",
+        aero::PITCH_RANGE,
     )?;
     check("aero.V_inf", inputs.v_inf, true, "must be finite")?;
     check(

@@ -266,11 +266,7 @@ impl fmt::Display for SectionError {
 impl std::error::Error for SectionError {}
 
 fn require(name: &str, value: f64, ok: bool, what: &str) -> Result<(), SectionError> {
-    if value.is_finite() && ok {
-        Ok(())
-    } else {
-        Err(SectionError(format!("{name} = {value}: {what}")))
-    }
+    crate::numeric::require(name, value, ok, what).map_err(SectionError)
 }
 
 impl SectionInputs {
