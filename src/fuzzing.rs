@@ -13,8 +13,13 @@ use crate::section::laminate::parse_layup;
 /// Deserialize arbitrary bytes as an FMU state; serialize what parses and parse it again.
 pub fn state_deserialize(data: &[u8]) {
     if let Ok(s) = Snapshot::deserialize(data) {
-        let again = Snapshot::deserialize(&s.serialize()).expect("a serialized state parses");
-        assert_eq!(again.params, s.params);
+        let bytes = s.serialize();
+        let again = Snapshot::deserialize(&bytes).expect("a serialized state parses");
+        assert_eq!(
+            again.serialize(),
+            bytes,
+            "a parsed state serializes to the same bytes"
+        );
     }
 }
 

@@ -58,12 +58,56 @@ fn layup_parser() {
 fn airfoil_parser() {
     regressions("airfoil_parse", fuzzing::airfoil_parse);
     random(2, 3_000, 36, b"", fuzzing::airfoil_parse);
+    // Random bytes almost never spell a designation: seeds that reach the section build,
+    // a 24-byte head (chord, shell thickness, Rohacell split) then the name.
+    for (name, chord, h, split) in [
+        ("NACA23012", 0.27, 0.002, 0.18),
+        ("NACA0012", 1.0, 0.3, 0.5),
+        ("2412", 0.1, 1e-6, 0.0),
+        ("NACA23112", 3.0, 0.0, 0.99),
+    ] {
+        let mut data: Vec<u8> = [chord, h, split]
+            .iter()
+            .flat_map(|v: &f64| v.to_le_bytes())
+            .collect();
+        data.extend_from_slice(name.as_bytes());
+        fuzzing::airfoil_parse(&data);
+    }
+}
+
+/// A real serialized state of a stepped model with moving inputs.
+fn serialized_state() -> Vec<u8> {
+    use rotorblade::fmi::{instance::State, state::Snapshot};
+    use rotorblade::model::{Inputs, Model, Parameters};
+    let params = Parameters::default();
+    let mut m = Model::new(params.clone(), Inputs::default(), 0.0).unwrap();
+    m.set_input_rates([0.01, 1.0, 0.0]).unwrap();
+    for _ in 0..5 {
+        m.step(1e-3).unwrap();
+    }
+    Snapshot {
+        state: State::StepComplete,
+        params,
+        inputs: *m.inputs(),
+        input_rates: m.input_rates(),
+        start_time: 0.0,
+        model: Some(m),
+        dirty: false,
+    }
+    .serialize()
 }
 
 #[test]
 fn state_deserializer() {
     regressions("state_deserialize", fuzzing::state_deserialize);
     random(3, 5_000, 200, b"", fuzzing::state_deserialize);
+    // Random bytes never carry the magic and checksum: a real state, whole and cut, so the
+    // round trip is exercised.
+    let bytes = serialized_state();
+    assert!(rotorblade::fmi::state::Snapshot::deserialize(&bytes).is_ok());
+    for n in [bytes.len(), bytes.len() - 1, 24, 4] {
+        fuzzing::state_deserialize(&bytes[..n]);
+    }
 }
 
 #[test]
