@@ -588,7 +588,10 @@ impl Response {
             self.carrier = Azimuth::NONE;
         }
         self.phase = load.azimuth;
-        self.build_output_z();
+        // The output map serves the outputs without aerodynamic damping only.
+        if self.aero.is_none() {
+            self.build_output_z();
+        }
     }
 
     /// The z-rows of the [`OutputMap`] for the current load: the modal forcing through the
@@ -723,14 +726,15 @@ impl Response {
         if let Some(aero) = self.aero.as_mut() {
             aero.prepare(h, &self.w, self.damping, self.omega, &self.modal_load);
             // Interpolated inputs: the coefficients at the step's midpoint (second order).
-            let mid = if self.interpolated {
-                self.inputs.advanced(h / 2.0)
+            let (held, v_inf) = if self.interpolated {
+                let mid = self.inputs.advanced(h / 2.0);
+                let coeff = mid.coefficients(self.omega, self.r0);
+                (coeff.map(|k| k.map(|j| j[0])), mid.v_inf)
             } else {
-                self.inputs
+                // Held inputs: the load's own coefficients.
+                (self.load.map(|k| k.map(|j| j[0])), self.inputs.v_inf)
             };
-            let coeff = mid.coefficients(self.omega, self.r0);
-            let held = coeff.map(|k| k.map(|j| j[0]));
-            aero.step(&mut self.x, t, h, &held, mid.v_inf, self.omega, self.phase);
+            aero.step(&mut self.x, t, h, &held, v_inf, self.omega, self.phase);
         } else {
             self.prepare(h);
             let [_, z1, z2, z3, z4] = self.z(t);
