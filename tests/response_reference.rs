@@ -527,19 +527,29 @@ fn directional_derivatives_match_closed_forms() {
     let tip_w = |m: &Model| vec![m.outputs().tip_w];
     let d = m.directional_derivative(&[Known::State(0)], &[1.0], tip_w)[0];
     let phi1 = m.modes().shapes.column(0).into_owned();
-    let (w_tip, _, _) = m.fe().interpolate(&phi1, 4.91);
+    let (w_tip, _, _) = m.fe().interpolate(&phi1, m.fe().config.length);
     assert!((d - w_tip).abs() < 1e-10 * w_tip.abs(), "{d} {w_tip}");
     let p = m.params().clone();
-    let be = p.blade_element();
     let lift = |m: &Model| vec![m.outputs().aero_lift];
     let up = m.derived().inflow_hover;
     let v = 0.5 * (p.omega * t).sin();
     let alpha = m.base_pitch();
-    let exact = be.total_lift(alpha + 1.0, up, p.omega, v) - be.total_lift(alpha, up, p.omega, v);
+    // Eq. 21 integrated over the span by hand: F = k(α u_t² − u_p u_t), u_t = Ω r + v,
+    // r from r₀ to r₀ + l, k = ρ a c / 2.
+    let total_lift = |alpha: f64, v: f64| {
+        let k = 0.5 * p.rho * p.section.chord * p.lift_slope;
+        let (r0, r1, l) = (p.root_offset, p.root_offset + p.length, p.length);
+        let u1 = p.omega * (r1 * r1 - r0 * r0) / 2.0 + v * l;
+        let u2 = p.omega * p.omega * (r1.powi(3) - r0.powi(3)) / 3.0
+            + p.omega * v * (r1 * r1 - r0 * r0)
+            + v * v * l;
+        k * (alpha * u2 - up * u1)
+    };
+    let exact = total_lift(alpha + 1.0, v) - total_lift(alpha, v);
     let d = m.directional_derivative(&[Known::Input(0)], &[1.0], lift)[0];
     assert!((d / exact - 1.0).abs() < 1e-10, "{d} {exact}");
     // d lift / d V∞ at V∞ = 0.5: the exact derivative of the quadratic in V.
-    let f = |vv: f64| be.total_lift(alpha, up, p.omega, vv * (p.omega * t).sin());
+    let f = |vv: f64| total_lift(alpha, vv * (p.omega * t).sin());
     let exact_v = (f(1.5) - f(-0.5)) / 2.0; // central difference: exact for a quadratic
     let d = m.directional_derivative(&[Known::Input(1)], &[1.0], lift)[0];
     assert!((d / exact_v - 1.0).abs() < 1e-9, "{d} {exact_v}");
