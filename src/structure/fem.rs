@@ -2616,15 +2616,31 @@ mod tests {
             ];
             // A plain solve of either kind is accurate only to ε|K||u|/|f|
             // (≈ 10⁻¹¹ here): the reference is nalgebra's dense solve refined
-            // once with the compensated residual, as the banded solver does.
-            let k_rows = BlockRows::new(&Band::lower_of(&m.stiffness).unwrap());
+            // once with a compensated residual written out here (Dot2 with
+            // FMA product errors over the dense lower triangle), independent
+            // of the banded solver's own residual.
+            let residual = |x: &DVector<f64>, f: &DVector<f64>| {
+                let k = &m.stiffness;
+                DVector::from_fn(f.len(), |i, _| {
+                    let (mut s, mut c) = (f[i], 0.0_f64);
+                    for j in 0..f.len() {
+                        let a = -if i >= j { k[(i, j)] } else { k[(j, i)] };
+                        let p = a * x[j];
+                        let e = a.mul_add(x[j], -p);
+                        let t = s + p;
+                        let z = t - s;
+                        c += (s - (t - z)) + (p - z) + e;
+                        s = t;
+                    }
+                    s + c
+                })
+            };
             let (mut worst, mut plain) = (0.0_f64, 0.0_f64);
             for f in &loads {
                 let u = solver.solve(f);
                 let mut reference = dense.solve(f);
                 plain = plain.max((&u - &reference).amax() / reference.amax());
-                let r =
-                    DVector::from_vec(k_rows.residual_accurate(reference.as_slice(), f.as_slice()));
+                let r = residual(&reference, f);
                 reference += dense.solve(&r);
                 worst = worst.max((&u - &reference).amax() / reference.amax());
             }
