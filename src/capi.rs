@@ -6,7 +6,7 @@
 //! No panic crosses the boundary.
 
 use crate::model::variables::{self, Access, Causality};
-use crate::model::{Inputs, Model, Parameters};
+use crate::model::{Inputs, Model, Outputs, Parameters};
 use crate::section::geometry::AirfoilSection;
 use crate::section::{PROFILE_POINTS, SectionProperties};
 use crate::structure::fem::{FeModel, ModeKind, Modes};
@@ -644,6 +644,33 @@ pub struct RbOutputs {
     pub pitch: f64,
 }
 
+impl From<Outputs> for RbOutputs {
+    fn from(o: Outputs) -> RbOutputs {
+        let Outputs {
+            tip_w,
+            tip_w_dot,
+            tip_theta,
+            tip_theta_dot,
+            root_shear,
+            root_flap_moment,
+            root_torque,
+            aero_lift,
+            pitch,
+        } = o;
+        RbOutputs {
+            tip_w,
+            tip_w_dot,
+            tip_theta,
+            tip_theta_dot,
+            root_shear,
+            root_flap_moment,
+            root_torque,
+            aero_lift,
+            pitch,
+        }
+    }
+}
+
 /// SAFETY: `p` is NULL or from `rb_instance_new`.
 unsafe fn instance_mut<'a>(p: *mut RbInstance) -> Result<&'a mut RbInstance, RbStatus> {
     // SAFETY: the caller's contract.
@@ -763,21 +790,8 @@ pub unsafe extern "C" fn rb_instance_outputs(
         if out.is_null() {
             return fail(RbStatus::InvalidArgument, "out is NULL");
         }
-        let o = inst.model.outputs();
         // SAFETY: checked non-null; the caller's writable struct.
-        unsafe {
-            *out = RbOutputs {
-                tip_w: o.tip_w,
-                tip_w_dot: o.tip_w_dot,
-                tip_theta: o.tip_theta,
-                tip_theta_dot: o.tip_theta_dot,
-                root_shear: o.root_shear,
-                root_flap_moment: o.root_flap_moment,
-                root_torque: o.root_torque,
-                aero_lift: o.aero_lift,
-                pitch: o.pitch,
-            }
-        };
+        unsafe { *out = inst.model.outputs().into() };
         RbStatus::Ok
     })
 }

@@ -9,6 +9,7 @@
 pub mod variables;
 
 use crate::aero::{self, BladeElement};
+pub use crate::response::Outputs;
 use crate::response::{Azimuth, LoadInputs, Response, ResponseError};
 use crate::section::laminate::PlyMaterial;
 use crate::section::{
@@ -174,29 +175,6 @@ impl Default for Inputs {
             inflow_delta: 0.0,
         }
     }
-}
-
-/// Outputs at the current time.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Outputs {
-    /// Tip flap deflection, m.
-    pub tip_w: f64,
-    /// Tip flap velocity, m/s.
-    pub tip_w_dot: f64,
-    /// Tip twist, rad.
-    pub tip_theta: f64,
-    /// Tip twist rate, rad/s.
-    pub tip_theta_dot: f64,
-    /// Root vertical shear, N, positive up.
-    pub root_shear: f64,
-    /// Root flap bending moment, N m, positive tip-up.
-    pub root_flap_moment: f64,
-    /// Root torsional moment, N m, positive nose-up.
-    pub root_torque: f64,
-    /// Total blade-element lift, N.
-    pub aero_lift: f64,
-    /// Pitch applied (base + collective), rad.
-    pub pitch: f64,
 }
 
 /// Quantities computed from the parameters at initialization (calculated parameters).
@@ -799,21 +777,13 @@ impl Model {
     /// applied pitch is constant).
     pub fn output_derivatives(&self, order: usize) -> Outputs {
         let r = self.response.output_derivatives(self.time, order);
-        Outputs {
-            tip_w: r.tip_w,
-            tip_w_dot: r.tip_w_dot,
-            tip_theta: r.tip_theta,
-            tip_theta_dot: r.tip_theta_dot,
-            root_shear: r.root_shear,
-            root_flap_moment: r.root_flap_moment,
-            root_torque: r.root_torque,
-            aero_lift: r.lift,
-            pitch: if order == 0 {
-                self.base_pitch() + self.inputs.collective
-            } else {
-                0.0
-            },
-        }
+        // The applied pitch is constant over a step (inputs held).
+        let pitch = if order == 0 {
+            self.base_pitch() + self.inputs.collective
+        } else {
+            0.0
+        };
+        Outputs { pitch, ..r }
     }
 }
 

@@ -218,9 +218,9 @@ impl LoadInputs {
     }
 }
 
-/// Outputs of the response at the current time.
+/// The blade's outputs at the current time (the model's `Outputs`).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct ResponseOutputs {
+pub struct Outputs {
     /// Tip flap deflection, m.
     pub tip_w: f64,
     /// Tip flap velocity, m/s.
@@ -235,8 +235,10 @@ pub struct ResponseOutputs {
     pub root_flap_moment: f64,
     /// Root torsional moment, N m, positive nose-up.
     pub root_torque: f64,
-    /// Total lift ∫F dx, N.
-    pub lift: f64,
+    /// Total blade-element lift ∫F dx, N.
+    pub aero_lift: f64,
+    /// Pitch applied (base + collective), rad: the model's (the response leaves it 0).
+    pub pitch: f64,
 }
 
 type Mat7 = SMatrix<f64, 7, 7>;
@@ -859,14 +861,14 @@ impl Response {
     }
 
     /// Outputs at time `t`.
-    pub fn outputs(&self, t: f64) -> ResponseOutputs {
+    pub fn outputs(&self, t: f64) -> Outputs {
         self.output_derivatives(t, 0)
     }
 
     /// The `order`-th time derivative of the outputs at time `t` (inputs held; `order` ≤ 3),
     /// exact: every output is a linear functional of qᵢ, q̇ᵢ, q̈ᵢ and of the load coefficients
     /// cₖ(t) and their derivatives (see [`Response::time_derivatives`]).
-    pub fn output_derivatives(&self, t: f64, order: usize) -> ResponseOutputs {
+    pub fn output_derivatives(&self, t: f64, order: usize) -> Outputs {
         let order = order.min(MAX_ORDER);
         if order == 0 && self.aero.is_none() {
             self.output_values(t)
@@ -878,7 +880,7 @@ impl Response {
     /// The general path of [`Response::output_derivatives`]: the sums over modes and residual
     /// shapes with the accelerations from [`Response::time_derivatives`].
     #[allow(clippy::needless_range_loop)]
-    fn output_sums(&self, t: f64, order: usize) -> ResponseOutputs {
+    fn output_sums(&self, t: f64, order: usize) -> Outputs {
         // Load coefficients cₖ⁽ʳ⁾ for r = order, order + 1, order + 2.
         let zt = self.z_table(t);
         let mut ck = [[0.0; 3]; 3];
@@ -924,7 +926,7 @@ impl Response {
                 }
             }
         }
-        ResponseOutputs {
+        Outputs {
             tip_w: sums.tip_w,
             tip_w_dot: sums.tip_w_dot,
             tip_theta: sums.tip_theta,
@@ -932,12 +934,13 @@ impl Response {
             root_shear: lift - sums.shear,
             root_flap_moment: lift_moment - sums.moment - sums.moment_cf,
             root_torque: self.arm * lift - sums.torque + sums.torque_cf,
-            lift,
+            aero_lift: lift,
+            pitch: 0.0,
         }
     }
 
     /// The order-0 outputs without aerodynamic damping through the [`OutputMap`].
-    fn output_values(&self, t: f64) -> ResponseOutputs {
+    fn output_values(&self, t: f64) -> Outputs {
         let z = self.z(t);
         let mut y = [0.0; N_OUT];
         for (zj, row) in z.iter().zip(&self.map.z) {
@@ -961,7 +964,7 @@ impl Response {
         for k in 0..3 {
             y[4 + k] += root[k];
         }
-        ResponseOutputs {
+        Outputs {
             tip_w: y[0],
             tip_w_dot: y[1],
             tip_theta: y[2],
@@ -969,7 +972,8 @@ impl Response {
             root_shear: y[4],
             root_flap_moment: y[5],
             root_torque: y[6],
-            lift: y[7],
+            aero_lift: y[7],
+            pitch: 0.0,
         }
     }
 
@@ -1008,10 +1012,10 @@ mod tests {
                 (a.tip_w_dot, b.tip_w_dot, 1.0),
                 (a.tip_theta, b.tip_theta, 0.01),
                 (a.tip_theta_dot, b.tip_theta_dot, 1.0),
-                (a.root_shear, b.root_shear, b.lift.abs()),
-                (a.root_flap_moment, b.root_flap_moment, b.lift.abs()),
-                (a.root_torque, b.root_torque, b.lift.abs() * 0.01),
-                (a.lift, b.lift, b.lift.abs()),
+                (a.root_shear, b.root_shear, b.aero_lift.abs()),
+                (a.root_flap_moment, b.root_flap_moment, b.aero_lift.abs()),
+                (a.root_torque, b.root_torque, b.aero_lift.abs() * 0.01),
+                (a.aero_lift, b.aero_lift, b.aero_lift.abs()),
             ];
             for (i, (x, y, scale)) in pairs.into_iter().enumerate() {
                 let e = (x - y).abs() / scale.max(y.abs());
