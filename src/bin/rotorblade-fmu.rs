@@ -31,8 +31,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let mut zip = zip::ZipWriter::new(File::create(&args.output)?);
     let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    let xml = description::model_description();
     zip.start_file("modelDescription.xml", opts)?;
-    zip.write_all(description::model_description().as_bytes())?;
+    zip.write_all(xml.as_bytes())?;
     // The binary is stored, not deflated: hosts extract the FMU on every load (fmpy's
     // simulate_fmu does), and inflating the library costs more than reading it.
     zip.start_file(
@@ -43,8 +44,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     zip.start_file("documentation/index.html", opts)?;
     zip.write_all(documentation::index_html().as_bytes())?;
     zip.finish()?;
-    if let Some(xml) = args.xml {
-        std::fs::write(xml, description::model_description())?;
+    if let Some(path) = args.xml {
+        std::fs::write(path, &xml)?;
     }
     println!("wrote {}", args.output.display());
     Ok(())
