@@ -493,6 +493,16 @@ impl Instance {
                     let model = self.model.as_mut().expect("initialized");
                     let mut p = model.params().clone();
                     set(&mut p, value);
+                    // rotor.omega is the one tunable Real parameter (variables.rs): the
+                    // model re-derives what depends on it.
+                    debug_assert!(
+                        Parameters {
+                            omega: model.params().omega,
+                            ..p.clone()
+                        } == *model.params(),
+                        "{} is tunable but not rotor.omega",
+                        v.name
+                    );
                     if let Err(e) = model.set_omega(p.omega) {
                         return self.error(&format!("{F}: {e}"));
                     }

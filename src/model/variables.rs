@@ -1101,6 +1101,21 @@ mod tests {
     use super::*;
     use std::collections::HashSet;
 
+    /// fmi2SetReal re-derives a tunable parameter through Model::set_omega only.
+    #[test]
+    fn rotor_omega_is_the_only_tunable_real_parameter() {
+        let tunable: Vec<&str> = variables()
+            .iter()
+            .filter(|v| {
+                v.causality == Causality::Parameter
+                    && v.variability == Variability::Tunable
+                    && matches!(v.access, Access::Real(..))
+            })
+            .map(|v| v.name.as_str())
+            .collect();
+        assert_eq!(tunable, ["rotor.omega"]);
+    }
+
     #[test]
     fn names_and_references_are_unique_and_units_declared() {
         let t = variables();
