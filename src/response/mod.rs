@@ -314,13 +314,8 @@ pub struct Response {
     inputs: LoadInputs,
     /// Current load coefficients [k][j] (τ-polynomials).
     load: [[Poly; 3]; 3],
-    arm: f64,
-    /// Azimuth offset ψ.
-    phase: f64,
     /// Modal forcing [j] (τ-polynomials) per mode for the current load.
     forcing: Vec<[Poly; 3]>,
-    /// The inputs vary over the step (rates set).
-    interpolated: bool,
     /// Cached propagators, the step they are for, and whether the n ≥ 1 blocks are built.
     steps: Vec<ModeStep>,
     step_h: f64,
@@ -514,10 +509,7 @@ impl Response {
             span: [l, l * l / 2.0, l * l * l / 3.0],
             inputs: *load,
             load: [[[0.0; 4]; 3]; 3],
-            arm: load.arm,
-            phase: load.azimuth,
             forcing: vec![[[0.0; 4]; 3]; n],
-            interpolated: false,
             steps: Vec::with_capacity(n),
             step_h: f64::NAN,
             steps_full: false,
@@ -544,6 +536,11 @@ impl Response {
         }
         r.rebuild_load(load);
         Ok(r)
+    }
+
+    /// The inputs move along their rates over the step.
+    fn interpolated(&self) -> bool {
+        self.inputs.rates != [0.0; 3]
     }
 
     /// Number of modes kept.
@@ -575,9 +572,18 @@ impl Response {
 
     /// The load coefficients, modal forcing and output rows of `load`.
     fn rebuild_load(&mut self, load: &LoadInputs) {
+        // k, the torque arm and the damping switch are built into the modal data at `new`.
+        debug_assert!(
+            load.k == self.inputs.k
+                && load.arm == self.inputs.arm
+                && load.aero_damping == self.inputs.aero_damping,
+            "set_load may change the inputs only, not k, arm or aero_damping"
+        );
+        if load.azimuth != self.inputs.azimuth {
+            self.carrier = Azimuth::NONE;
+        }
         self.inputs = *load;
         self.load = load.coefficients(self.omega, self.r0);
-        self.interpolated = load.rates.iter().any(|r| *r != 0.0);
         for (f, m) in self.forcing.iter_mut().zip(&self.modal_load) {
             for (j, fj) in f.iter_mut().enumerate() {
                 for (n, v) in fj.iter_mut().enumerate() {
@@ -586,10 +592,6 @@ impl Response {
             }
         }
         self.combined_valid = false;
-        if load.azimuth != self.phase {
-            self.carrier = Azimuth::NONE;
-        }
-        self.phase = load.azimuth;
         // The output map serves the outputs without aerodynamic damping only.
         if self.aero.is_none() {
             self.build_output_z();
@@ -615,7 +617,16 @@ impl Response {
             axpy(
                 &mut qz,
                 1.0,
-                &[0.0, 0.0, 0.0, 0.0, l, self.span_moment(k), self.arm * l, l],
+                &[
+                    0.0,
+                    0.0,
+                    0.0,
+                    0.0,
+                    l,
+                    self.span_moment(k),
+                    self.inputs.arm * l,
+                    l,
+                ],
             );
             let [c0, c1, c2] = [0, 1, 2].map(|j| self.load[k][j][0]);
             // cₖ = c0 + c1 sin ψ + c2 cos 2ψ; ċₖ = c1 Ω cos ψ − 2Ω c2 sin 2ψ;
@@ -659,7 +670,7 @@ impl Response {
             self.steps_full = false;
             self.combined_valid = false;
         }
-        if self.interpolated && !self.steps_full {
+        if self.interpolated() && !self.steps_full {
             for (s, &wi) in self.steps.iter_mut().zip(&self.w) {
                 for (slot, zj) in FORCED.into_iter().enumerate() {
                     for n in 1..4 {
@@ -670,9 +681,9 @@ impl Response {
             self.steps_full = true;
         }
         if !self.combined_valid {
+            let orders = if self.interpolated() { 4 } else { 1 };
             for ((p, s), f) in self.combined.iter_mut().zip(&self.steps).zip(&self.forcing) {
                 let mut c = SMatrix::<f64, 2, 5>::zeros();
-                let orders = if self.interpolated { 4 } else { 1 };
                 for (slot, fj) in f.iter().enumerate() {
                     for (n, v) in fj.iter().enumerate().take(orders) {
                         c += s.w[slot][n] * *v;
@@ -697,7 +708,7 @@ impl Response {
         let (s1, c1) = if self.carrier.t == t {
             (self.carrier.sin, self.carrier.cos)
         } else {
-            (self.omega * t + self.phase).sin_cos()
+            (self.omega * t + self.inputs.azimuth).sin_cos()
         };
         [1.0, s1, c1, 2.0 * s1 * c1, c1 * c1 - s1 * s1]
     }
@@ -725,10 +736,11 @@ impl Response {
     /// step). With rates, the caller then sets the load at t + h ([`Response::set_load`]):
     /// the model owns the inputs and moves them once (`Model::step`).
     pub fn step(&mut self, t: f64, h: f64) {
+        let interpolated = self.interpolated();
         if let Some(aero) = self.aero.as_mut() {
             aero.prepare(h, &self.w, self.damping, self.omega, &self.modal_load);
             // Interpolated inputs: the coefficients at the step's midpoint (second order).
-            let (held, v_inf) = if self.interpolated {
+            let (held, v_inf) = if interpolated {
                 let mid = self.inputs.advanced(h / 2.0);
                 let coeff = mid.coefficients(self.omega, self.r0);
                 (coeff.map(|k| k.map(|j| j[0])), mid.v_inf)
@@ -736,7 +748,15 @@ impl Response {
                 // Held inputs: the load's own coefficients.
                 (self.load.map(|k| k.map(|j| j[0])), self.inputs.v_inf)
             };
-            aero.step(&mut self.x, t, h, &held, v_inf, self.omega, self.phase);
+            aero.step(
+                &mut self.x,
+                t,
+                h,
+                &held,
+                v_inf,
+                self.omega,
+                self.inputs.azimuth,
+            );
         } else {
             self.prepare(h);
             let [_, z1, z2, z3, z4] = self.z(t);
@@ -771,7 +791,7 @@ impl Response {
                 age: c.age + 1,
             }
         } else {
-            let (sin, cos) = (self.omega * t1 + self.phase).sin_cos();
+            let (sin, cos) = (self.omega * t1 + self.inputs.azimuth).sin_cos();
             Azimuth {
                 t: t1,
                 sin,
@@ -933,7 +953,7 @@ impl Response {
             tip_theta_dot: sums.tip_theta_dot,
             root_shear: lift - sums.shear,
             root_flap_moment: lift_moment - sums.moment - sums.moment_cf,
-            root_torque: self.arm * lift - sums.torque + sums.torque_cf,
+            root_torque: self.inputs.arm * lift - sums.torque + sums.torque_cf,
             aero_lift: lift,
             pitch: 0.0,
         }
@@ -1044,7 +1064,7 @@ mod tests {
             let r = m.response();
             let a = r.azimuth_carrier();
             assert_eq!(a.t, m.time());
-            let (s, c) = (r.omega * a.t + r.phase).sin_cos();
+            let (s, c) = (r.omega * a.t + r.inputs.azimuth).sin_cos();
             worst = worst.max((a.sin - s).abs()).max((a.cos - c).abs());
         }
         let bound = RESYNC as f64 * m.response().omega * f64::EPSILON * m.time();
