@@ -447,7 +447,7 @@ impl Model {
             arm: params.moment_arm,
             azimuth: params.azimuth,
             aero_damping: params.aero_damping,
-            rates: [rates[0], rates[2], rates[1]],
+            rates,
         }
     }
 

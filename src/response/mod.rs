@@ -142,8 +142,9 @@ pub struct LoadInputs {
     pub azimuth: f64,
     /// Include the blade's flap velocity in the inflow (`aero.damping`).
     pub aero_damping: bool,
-    /// Time rates of (pitch, inflow, V∞) over the next step, for inputs a host interpolates
-    /// linearly (fmi2SetRealInputDerivatives); zero when held.
+    /// Time rates of (pitch, V∞, inflow) over the next step, in the order of the model's
+    /// inputs (collective, V∞, inflow δ), for inputs a host interpolates linearly
+    /// (fmi2SetRealInputDerivatives); zero when held.
     pub rates: [f64; 3],
 }
 
@@ -175,8 +176,8 @@ impl LoadInputs {
     fn coefficients(&self, omega: f64, r0: f64) -> [[Poly; 3]; 3] {
         let k = self.k;
         let al: Poly = [self.pitch, self.rates[0], 0.0, 0.0];
-        let up: Poly = [self.inflow, self.rates[1], 0.0, 0.0];
-        let v: Poly = [self.v_inf, self.rates[2], 0.0, 0.0];
+        let up: Poly = [self.inflow, self.rates[2], 0.0, 0.0];
+        let v: Poly = [self.v_inf, self.rates[1], 0.0, 0.0];
         // a(x) = Ω r₀ + Ω x = a0 + a1 x.
         let (a0, a1) = (omega * r0, omega);
         let av2 = pmul(&al, &pmul(&v, &v));
@@ -211,8 +212,8 @@ impl LoadInputs {
     fn advanced(&self, h: f64) -> LoadInputs {
         LoadInputs {
             pitch: self.pitch + self.rates[0] * h,
-            inflow: self.inflow + self.rates[1] * h,
-            v_inf: self.v_inf + self.rates[2] * h,
+            inflow: self.inflow + self.rates[2] * h,
+            v_inf: self.v_inf + self.rates[1] * h,
             ..*self
         }
     }
