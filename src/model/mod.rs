@@ -400,15 +400,7 @@ impl Model {
         let (derived, fe, modes) = Self::derive(&params, section, &inputs)?;
         let (ws, ts) = (params.w_slope, params.theta_slope);
         let u0 = fe.nodal_vector(|x| (ws * x, ws), |x| ts * x);
-        let load = Self::load(&params, &derived, &inputs);
-        let response = Response::new(
-            &fe,
-            &modes,
-            params.modes as usize,
-            params.damping_ratio,
-            &load,
-            &u0,
-        )?;
+        let response = Self::response_for(&params, &derived, &fe, &modes, &inputs, &u0)?;
         Ok(Model {
             params,
             inputs,
@@ -420,6 +412,25 @@ impl Model {
             input_rates: [0.0; 3],
             time: start_time,
         })
+    }
+
+    /// The modal response on the kept modes from the displacement `u0` at rest, inputs held.
+    fn response_for(
+        params: &Parameters,
+        derived: &Derived,
+        fe: &FeModel,
+        modes: &Modes,
+        inputs: &Inputs,
+        u0: &nalgebra::DVector<f64>,
+    ) -> Result<Response, ResponseError> {
+        Response::new(
+            fe,
+            modes,
+            params.modes as usize,
+            params.damping_ratio,
+            &Self::load(params, derived, inputs),
+            u0,
+        )
     }
 
     fn base_pitch_of(params: &Parameters, derived: &Derived) -> f64 {
@@ -713,21 +724,12 @@ impl Model {
         let (q, v): (Vec<f64>, Vec<f64>) = self.response.state().unzip();
         let u = phi_old * nalgebra::DVector::from_vec(q);
         let ud = phi_old * nalgebra::DVector::from_vec(v);
-        let load = Self::load(&params, &derived, &self.inputs);
-        let mut response = Response::new(
-            &fe,
-            &modes,
-            params.modes as usize,
-            params.damping_ratio,
-            &load,
-            &u,
-        )?;
-        let (mu, mud) = (&fe.mass * &u, &fe.mass * &ud);
-        let n_new = response.n_modes();
-        let phi_new = modes.shapes.columns(0, n_new);
-        let q_new = phi_new.transpose() * mu;
-        let v_new = phi_new.transpose() * mud;
-        response.set_state(q_new.iter().copied().zip(v_new.iter().copied()));
+        // Response::new projects the displacement (qᵢ = φᵢᵀ M u); the velocity likewise.
+        let mut response = Self::response_for(&params, &derived, &fe, &modes, &self.inputs, &u)?;
+        let phi_new = modes.shapes.columns(0, response.n_modes());
+        let v_new = phi_new.transpose() * (&fe.mass * &ud);
+        let q_new: Vec<f64> = response.state().map(|(q, _)| q).collect();
+        response.set_state(q_new.into_iter().zip(v_new.iter().copied()));
         self.derived = derived;
         self.fe = fe;
         self.modes = modes;
