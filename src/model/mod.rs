@@ -11,6 +11,7 @@ pub mod variables;
 use crate::aero::{self, BladeElement};
 pub use crate::response::Outputs;
 use crate::response::{Azimuth, LoadInputs, Response, ResponseError};
+use std::sync::Arc;
 use crate::section::laminate::PlyMaterial;
 use crate::section::{
     CoreMaterial, DirectSection, SectionInputs, SectionProperties, SectionSource, TorsionModel,
@@ -377,8 +378,10 @@ pub struct Model {
     /// initialization or of the last rotor-speed change.
     trim_inputs: Inputs,
     derived: Derived,
-    fe: FeModel,
-    modes: Modes,
+    /// Shared, immutable once derived: a clone (an FMU state, the directional derivative's
+    /// perturbed copies) does not copy the dense matrices.
+    fe: Arc<FeModel>,
+    modes: Arc<Modes>,
     response: Response,
     /// Rates of (collective, V∞, inflow δ) over the next steps (interpolated inputs).
     input_rates: [f64; 3],
@@ -406,8 +409,8 @@ impl Model {
             inputs,
             trim_inputs: inputs,
             derived,
-            fe,
-            modes,
+            fe: Arc::new(fe),
+            modes: Arc::new(modes),
             response,
             input_rates: [0.0; 3],
             time: start_time,
@@ -731,8 +734,8 @@ impl Model {
         let q_new: Vec<f64> = response.state().map(|(q, _)| q).collect();
         response.set_state(q_new.into_iter().zip(v_new.iter().copied()));
         self.derived = derived;
-        self.fe = fe;
-        self.modes = modes;
+        self.fe = Arc::new(fe);
+        self.modes = Arc::new(modes);
         self.response = response;
         self.params = params;
         self.trim_inputs = self.inputs;
