@@ -610,7 +610,7 @@ pub struct RbInstance {
 
 /// Inputs, held over the next step (SI; see INTERFACE.md).
 #[repr(C)]
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy)]
 pub struct RbInputs {
     /// `rotor.collective`, rad: pitch added to the base pitch.
     pub collective: f64,
