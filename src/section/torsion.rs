@@ -834,13 +834,9 @@ impl Csr {
     }
 
     fn mul(&self, x: &[f64]) -> Vec<f64> {
-        (0..self.ptr.len() - 1)
-            .map(|i| {
-                (self.ptr[i]..self.ptr[i + 1])
-                    .map(|k| self.val[k] * x[self.col[k]])
-                    .sum()
-            })
-            .collect()
+        let mut y = vec![0.0; self.ptr.len() - 1];
+        self.mul_into(x, &mut y);
+        y
     }
 
     fn mul_into(&self, x: &[f64], y: &mut [f64]) {
@@ -1072,7 +1068,6 @@ fn pcg(k: &Csr, f: &[f64]) -> Result<(Vec<f64>, usize), String> {
     let mut q = vec![0.0; n];
     let mut rz: f64 = r.iter().zip(&z).map(|(a, b)| a * b).sum();
     let max_iter = 10 * n + 100;
-    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
     for it in 1..=max_iter {
         k.mul_into(&p, &mut q);
         let pq = dot(&p, &q);
