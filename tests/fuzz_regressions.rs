@@ -77,24 +77,14 @@ fn airfoil_parser() {
 
 /// A real serialized state of a stepped model with moving inputs.
 fn serialized_state() -> Vec<u8> {
-    use rotorblade::fmi::{instance::State, state::Snapshot};
+    use rotorblade::fmi::state::Snapshot;
     use rotorblade::model::{Inputs, Model, Parameters};
-    let params = Parameters::default();
-    let mut m = Model::new(params.clone(), Inputs::default(), 0.0).unwrap();
+    let mut m = Model::new(Parameters::default(), Inputs::default(), 0.0).unwrap();
     m.set_input_rates([0.01, 1.0, 0.0]).unwrap();
     for _ in 0..5 {
         m.step(1e-3).unwrap();
     }
-    Snapshot {
-        state: State::StepComplete,
-        params,
-        inputs: *m.inputs(),
-        input_rates: m.input_rates(),
-        start_time: 0.0,
-        model: Some(m),
-        dirty: false,
-    }
-    .serialize()
+    Snapshot::stepping(m, 0.0).serialize()
 }
 
 #[test]

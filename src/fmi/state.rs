@@ -70,6 +70,20 @@ fn state_from(code: u8) -> Option<State> {
 }
 
 impl Snapshot {
+    /// The state of a Co-Simulation instance stepping `model` (its parameters, inputs and
+    /// input rates are the model's).
+    pub fn stepping(model: Model, start_time: f64) -> Snapshot {
+        Snapshot {
+            state: State::StepComplete,
+            params: model.params().clone(),
+            inputs: *model.inputs(),
+            input_rates: model.input_rates(),
+            start_time,
+            model: Some(model),
+            dirty: false,
+        }
+    }
+
     /// The serialized bytes.
     pub fn serialize(&self) -> Vec<u8> {
         let mut p = Vec::with_capacity(1024);
@@ -291,15 +305,7 @@ mod tests {
         for _ in 0..37 {
             m.step(1e-3).unwrap();
         }
-        Snapshot {
-            state: State::StepComplete,
-            params,
-            inputs: *m.inputs(),
-            input_rates: m.input_rates(),
-            start_time: 0.0,
-            model: Some(m),
-            dirty: false,
-        }
+        Snapshot::stepping(m, 0.0)
     }
 
     /// Every state, Model Exchange's included, has the one-byte code of the published format

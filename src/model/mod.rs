@@ -11,7 +11,6 @@ pub mod variables;
 use crate::aero::{self, BladeElement};
 pub use crate::response::Outputs;
 use crate::response::{Azimuth, LoadInputs, Response, ResponseError};
-use std::sync::Arc;
 use crate::section::laminate::PlyMaterial;
 use crate::section::{
     CoreMaterial, DirectSection, SectionInputs, SectionProperties, SectionSource, TorsionModel,
@@ -19,6 +18,7 @@ use crate::section::{
 use crate::structure::closed_form::{ClosedFormBeam, PaperFrequencies};
 use crate::structure::fem::{BeamConfig, BeamSection, FeModel, ModeKind, Modes, StructureError};
 use std::fmt;
+use std::sync::Arc;
 
 /// How the base pitch is chosen (INTERFACE.md numbering, from 1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -44,6 +44,21 @@ def run(fmu, vr, t0, t1, h=1e-3):
     return rows
 
 
+def serialized_continuation(make, vr, fmu, t0, t1):
+    """Serialize `fmu`'s state at t0, run it on to t1, restore the bytes into a fresh
+    instance and run that to t1: both runs' outputs, and the fresh instance."""
+    state = fmu.getFMUstate()
+    data = fmu.serializeFMUstate(state)
+    fmu.freeFMUstate(state)
+    first = run(fmu, vr, t0, t1)
+    other = make()
+    start(other)
+    restored = other.deSerializeFMUstate(data)
+    other.setFMUstate(restored)
+    other.freeFMUstate(restored)
+    return first, run(other, vr, t0, t1), other
+
+
 def test_restore_and_rerun_is_identical(slave):
     make, vr = slave
     fmu = make()
@@ -65,17 +80,7 @@ def test_serialized_state_continues_in_a_fresh_instance(slave):
     run(fmu, vr, 0.0, 0.5)
     fmu.setReal([vr["rotor.omega"]], [40.0])  # a tunable change is part of the state
     run(fmu, vr, 0.5, 1.0)
-    state = fmu.getFMUstate()
-    data = fmu.serializeFMUstate(state)
-    fmu.freeFMUstate(state)
-    first = run(fmu, vr, 1.0, 1.5)
-
-    other = make()
-    start(other)
-    restored = other.deSerializeFMUstate(data)
-    other.setFMUstate(restored)
-    other.freeFMUstate(restored)
-    second = run(other, vr, 1.0, 1.5)
+    first, second, _ = serialized_continuation(make, vr, fmu, 1.0, 1.5)
     assert first == second
 
 
@@ -103,17 +108,7 @@ def test_serialized_state_keeps_input_ramps(slave):
     fmu.setReal([vr["aero.V_inf"]], [1.0])
     fmu.setRealInputDerivatives([vr["aero.V_inf"], vr["rotor.collective"]], [1, 1], [5.0, 0.01])
     run(fmu, vr, 0.0, 0.3)
-    state = fmu.getFMUstate()
-    data = fmu.serializeFMUstate(state)
-    fmu.freeFMUstate(state)
-    first = run(fmu, vr, 0.3, 0.6)
-
-    other = make()
-    start(other)
-    restored = other.deSerializeFMUstate(data)
-    other.setFMUstate(restored)
-    other.freeFMUstate(restored)
-    second = run(other, vr, 0.3, 0.6)
+    first, second, other = serialized_continuation(make, vr, fmu, 0.3, 0.6)
     assert first == second
     # The ramp went on in both: V_inf = 1 + 5 * 0.6.
     assert other.getReal([vr["aero.V_inf"]])[0] == pytest.approx(4.0, rel=1e-12)
