@@ -11,7 +11,7 @@
 use crate::fmi::description;
 use crate::fmi::state::Snapshot;
 use crate::model::variables::{self, Access, BaseType, Causality, Variability};
-use crate::model::{Inputs, Known, Model, Parameters};
+use crate::model::{Known, Model, Parameters};
 
 /// fmi2Status.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -87,15 +87,10 @@ pub struct Instance {
     logger: Logger,
     logging_on: bool,
     categories: Vec<bool>,
-    state: State,
-    params: Parameters,
-    inputs: Inputs,
-    start_time: f64,
-    model: Option<Model>,
-    /// The model is out of date with `params`/`inputs` (set during initialization).
-    dirty: bool,
-    /// Input derivatives set by fmi2SetRealInputDerivatives (collective, V∞, inflow δ).
-    input_rates: [f64; 3],
+    /// Everything fmi2GetFMUstate copies and fmi2Reset resets: the state machine's state,
+    /// parameters, inputs (and the rates waiting for initialization), the model and whether
+    /// it is out of date with the parameters.
+    core: Snapshot,
 }
 
 /// The input index (0 collective, 1 V∞, 2 inflow δ) of an input variable's name.
@@ -131,24 +126,18 @@ impl Instance {
             logger,
             logging_on,
             categories: vec![true; description::LOG_CATEGORIES.len()],
-            state: State::Instantiated,
-            params: Parameters::default(),
-            inputs: Inputs::default(),
-            start_time: 0.0,
-            model: None,
-            dirty: true,
-            input_rates: [0.0; 3],
+            core: Snapshot::instantiated(),
         }
     }
 
     /// Current state.
     pub fn state(&self) -> State {
-        self.state
+        self.core.state
     }
 
     /// The model, once initialized.
     pub fn model(&self) -> Option<&Model> {
-        self.model.as_ref()
+        self.core.model.as_ref()
     }
 
     /// Log under `category` if logging is on for it; errors are always logged.
@@ -175,17 +164,17 @@ impl Instance {
     /// half-done work may have left the model inconsistent): only fmi2Reset, fmi2FreeInstance,
     /// the getters and the FMU state functions lead on.
     pub fn fail(&mut self, message: &str) -> Status {
-        self.state = State::Error;
+        self.core.state = State::Error;
         self.error(message)
     }
 
     fn allowed(&self, function: &str, mask: u32) -> Result<(), Status> {
-        if self.state as u32 & mask != 0 {
+        if self.core.state as u32 & mask != 0 {
             Ok(())
         } else {
             Err(self.error(&format!(
                 "{function}: not allowed in state {:?}",
-                self.state
+                self.core.state
             )))
         }
     }
@@ -226,8 +215,8 @@ impl Instance {
                 "fmi2SetupExperiment: startTime = {start_time} is not finite"
             ));
         }
-        self.start_time = start_time;
-        self.dirty = true;
+        self.core.start_time = start_time;
+        self.core.dirty = true;
         Status::Ok
     }
 
@@ -236,33 +225,38 @@ impl Instance {
         if let Err(s) = self.allowed("fmi2EnterInitializationMode", 1) {
             return s;
         }
-        self.state = State::InitializationMode;
+        self.core.state = State::InitializationMode;
         Status::Ok
     }
 
     /// The input rates in force: the model's once it is built and current (a rotor-speed
     /// change clears them there), else the ones waiting for initialization.
     fn rates(&self) -> [f64; 3] {
-        match self.model.as_ref().filter(|_| !self.dirty) {
+        match self.core.model.as_ref().filter(|_| !self.core.dirty) {
             Some(m) => m.input_rates(),
-            None => self.input_rates,
+            None => self.core.input_rates,
         }
     }
 
     /// Build the model from the current parameters if they changed.
     fn ensure_model(&mut self) -> Result<(), Status> {
-        if self.dirty || self.model.is_none() {
-            match Model::new(self.params.clone(), self.inputs, self.start_time).and_then(|mut m| {
-                m.set_input_rates(self.input_rates)?;
+        if self.core.dirty || self.core.model.is_none() {
+            match Model::new(
+                self.core.params.clone(),
+                self.core.inputs,
+                self.core.start_time,
+            )
+            .and_then(|mut m| {
+                m.set_input_rates(self.core.input_rates)?;
                 Ok(m)
             }) {
                 Ok(m) => {
-                    self.model = Some(m);
-                    self.dirty = false;
+                    self.core.model = Some(m);
+                    self.core.dirty = false;
                     self.log(Status::Ok, "logEvents", "model initialized");
                 }
                 Err(e) => {
-                    self.model = None;
+                    self.core.model = None;
                     return Err(self.error(&format!("initialization failed: {e}")));
                 }
             }
@@ -277,14 +271,14 @@ impl Instance {
         }
         match self.ensure_model() {
             Ok(()) => {
-                self.state = match self.kind {
+                self.core.state = match self.kind {
                     Kind::CoSimulation => State::StepComplete,
                     Kind::ModelExchange => State::EventMode,
                 };
                 Status::Ok
             }
             Err(s) => {
-                self.state = State::Error;
+                self.core.state = State::Error;
                 s
             }
         }
@@ -295,7 +289,7 @@ impl Instance {
         if let Err(s) = self.allowed("fmi2Terminate", TERMINATE) {
             return s;
         }
-        self.state = State::Terminated;
+        self.core.state = State::Terminated;
         Status::Ok
     }
 
@@ -304,13 +298,7 @@ impl Instance {
         if let Err(s) = self.allowed("fmi2Reset", ANY_OPEN) {
             return s;
         }
-        self.state = State::Instantiated;
-        self.params = Parameters::default();
-        self.inputs = Inputs::default();
-        self.start_time = 0.0;
-        self.model = None;
-        self.dirty = true;
-        self.input_rates = [0.0; 3];
+        self.core = Snapshot::instantiated();
         Status::Ok
     }
 
@@ -332,7 +320,7 @@ impl Instance {
 
     fn ready_to_get(&mut self, function: &str) -> Result<(), Status> {
         self.allowed(function, GET)?;
-        if self.state == State::InitializationMode {
+        if self.core.state == State::InitializationMode {
             self.ensure_model()?;
         }
         Ok(())
@@ -352,10 +340,10 @@ impl Instance {
                 Err(s) => return s,
             };
             *out = match v.access {
-                Access::Real(get, _) => get(&self.params),
-                Access::Input(get, _) => get(&self.inputs),
+                Access::Real(get, _) => get(&self.core.params),
+                Access::Input(get, _) => get(&self.core.inputs),
                 Access::Output(_) | Access::Calculated(..) | Access::Local(..) => {
-                    let Some(model) = self.model.as_ref() else {
+                    let Some(model) = self.core.model.as_ref() else {
                         return self.error(&format!(
                             "{F}: {} has no value: the model failed to initialize",
                             v.name
@@ -385,8 +373,8 @@ impl Instance {
                 Err(s) => return s,
             };
             *out = match v.access {
-                Access::Integer(get, _) => get(&self.params),
-                Access::CalculatedInteger(get, i) => match self.model.as_ref() {
+                Access::Integer(get, _) => get(&self.core.params),
+                Access::CalculatedInteger(get, i) => match self.core.model.as_ref() {
                     Some(model) => get(model, i),
                     None => {
                         return self.error(&format!(
@@ -411,7 +399,7 @@ impl Instance {
             match self.variable(F, *vr, BaseType::Boolean) {
                 Ok(v) => {
                     if let Access::Boolean(get, _) = v.access {
-                        *out = get(&self.params);
+                        *out = get(&self.core.params);
                     }
                 }
                 Err(s) => return s,
@@ -428,7 +416,7 @@ impl Instance {
             .map(|vr| {
                 let v = self.variable(F, *vr, BaseType::String)?;
                 match v.access {
-                    Access::String(get, _) => Ok(get(&self.params).to_string()),
+                    Access::String(get, _) => Ok(get(&self.core.params).to_string()),
                     _ => unreachable!("base type checked"),
                 }
             })
@@ -438,7 +426,7 @@ impl Instance {
     /// Check that `v` may be set now; returns whether it is a tunable change after
     /// initialization.
     fn settable(&self, function: &str, v: &variables::Variable) -> Result<bool, Status> {
-        match (v.causality, self.state) {
+        match (v.causality, self.core.state) {
             (Causality::Output | Causality::CalculatedParameter, _) => Err(self.error(&format!(
                 "{function}: {} is {:?} and cannot be set",
                 v.name, v.causality
@@ -490,7 +478,7 @@ impl Instance {
             }
             match v.access {
                 Access::Real(_, set) if tunable => {
-                    let model = self.model.as_mut().expect("initialized");
+                    let model = self.core.model.as_mut().expect("initialized");
                     let mut p = model.params().clone();
                     set(&mut p, value);
                     // rotor.omega is the one tunable Real parameter (variables.rs): the
@@ -506,7 +494,7 @@ impl Instance {
                     if let Err(e) = model.set_omega(p.omega) {
                         return self.error(&format!("{F}: {e}"));
                     }
-                    self.params = model.params().clone();
+                    self.core.params = model.params().clone();
                     self.log(
                         Status::Ok,
                         "logEvents",
@@ -514,26 +502,26 @@ impl Instance {
                     );
                 }
                 Access::Real(_, set) => {
-                    set(&mut self.params, value);
-                    self.dirty = true;
+                    set(&mut self.core.params, value);
+                    self.core.dirty = true;
                 }
                 Access::Input(_, set) => {
-                    let mut inputs = self.inputs;
+                    let mut inputs = self.core.inputs;
                     set(&mut inputs, value);
                     // A new value cancels that input's derivative (set again after it).
                     let mut rates = self.rates();
                     if let Some(k) = input_index(&v.name) {
                         rates[k] = 0.0;
                     }
-                    let result = match self.model.as_mut().filter(|_| !self.dirty) {
+                    let result = match self.core.model.as_mut().filter(|_| !self.core.dirty) {
                         Some(model) => model.set_inputs_and_rates(inputs, rates),
                         None => Ok(()),
                     };
                     if let Err(e) = result {
                         return self.error(&format!("{F}: {e}"));
                     }
-                    self.inputs = inputs;
-                    self.input_rates = rates;
+                    self.core.inputs = inputs;
+                    self.core.input_rates = rates;
                 }
                 _ => unreachable!("base type checked"),
             }
@@ -556,10 +544,10 @@ impl Instance {
                 return s;
             }
             if let Access::Integer(_, set) = v.access {
-                if let Err(e) = set(&mut self.params, value) {
+                if let Err(e) = set(&mut self.core.params, value) {
                     return self.error(&format!("{F}: {e}"));
                 }
-                self.dirty = true;
+                self.core.dirty = true;
             }
         }
         Status::Ok
@@ -580,8 +568,8 @@ impl Instance {
                 return s;
             }
             if let Access::Boolean(_, set) = v.access {
-                set(&mut self.params, value);
-                self.dirty = true;
+                set(&mut self.core.params, value);
+                self.core.dirty = true;
             }
         }
         Status::Ok
@@ -602,8 +590,8 @@ impl Instance {
                 return s;
             }
             if let Access::String(_, set) = v.access {
-                set(&mut self.params, value);
-                self.dirty = true;
+                set(&mut self.core.params, value);
+                self.core.dirty = true;
             }
         }
         Status::Ok
@@ -625,15 +613,15 @@ impl Instance {
             )));
         }
         self.allowed(function, mask)?;
-        if self.state == State::InitializationMode {
+        if self.core.state == State::InitializationMode {
             self.ensure_model()?;
         }
-        if self.model.is_none() {
+        if self.core.model.is_none() {
             return Err(self.error(&format!(
                 "{function}: no values: the model failed to initialize"
             )));
         }
-        Ok(self.model.as_mut().expect("checked above"))
+        Ok(self.core.model.as_mut().expect("checked above"))
     }
 
     /// fmi2SetTime.
@@ -764,7 +752,7 @@ impl Instance {
     pub fn enter_event_mode(&mut self) -> Status {
         match self.me_model("fmi2EnterEventMode", EVENT | CONTINUOUS) {
             Ok(_) => {
-                self.state = State::EventMode;
+                self.core.state = State::EventMode;
                 Status::Ok
             }
             Err(s) => s,
@@ -783,7 +771,7 @@ impl Instance {
     pub fn enter_continuous_time_mode(&mut self) -> Status {
         match self.me_model("fmi2EnterContinuousTimeMode", EVENT) {
             Ok(_) => {
-                self.state = State::ContinuousTimeMode;
+                self.core.state = State::ContinuousTimeMode;
                 Status::Ok
             }
             Err(s) => s,
@@ -804,7 +792,11 @@ impl Instance {
         if let Err(s) = self.cs_only(F).and_then(|()| self.allowed(F, 4)) {
             return s;
         }
-        let model = self.model.as_mut().expect("initialized in StepComplete");
+        let model = self
+            .core
+            .model
+            .as_mut()
+            .expect("initialized in StepComplete");
         let t = model.time();
         if !(step > 0.0 && step.is_finite()) {
             return self.error(&format!(
@@ -820,7 +812,7 @@ impl Instance {
         }
         let result = model.step(step);
         // Interpolated inputs stand at their end-of-step values.
-        self.inputs = *model.inputs();
+        self.core.inputs = *model.inputs();
         match result {
             Ok(()) => Status::Ok,
             Err(e) => self.error(&format!("{F}: {e}")),
@@ -864,14 +856,14 @@ impl Instance {
             }
             rates[k] = value;
         }
-        let result = match self.model.as_mut().filter(|_| !self.dirty) {
+        let result = match self.core.model.as_mut().filter(|_| !self.core.dirty) {
             Some(model) => model.set_input_rates(rates),
             None => Ok(()),
         };
         if let Err(e) = result {
             return self.error(&format!("{F}: {e}"));
         }
-        self.input_rates = rates;
+        self.core.input_rates = rates;
         Status::Ok
     }
 
@@ -891,7 +883,7 @@ impl Instance {
                 "{F}: a Co-Simulation function called on a Model Exchange instance"
             ));
         }
-        if self.model.is_none() {
+        if self.core.model.is_none() {
             return self.error(&format!("{F}: no values: the model failed to initialize"));
         }
         for ((vr, &order), out) in vrs.iter().zip(orders).zip(values.iter_mut()) {
@@ -909,7 +901,7 @@ impl Instance {
                     description::MAX_OUTPUT_DERIVATIVE_ORDER
                 ));
             }
-            let model = self.model.as_ref().expect("checked above");
+            let model = self.core.model.as_ref().expect("checked above");
             *out = get(&model.output_derivatives(order as usize));
         }
         Status::Ok
@@ -970,7 +962,7 @@ impl Instance {
         if let Some(bad) = seed.iter().find(|s| !s.is_finite()) {
             return self.error(&format!("{F}: seed value {bad} is not finite"));
         }
-        let Some(model) = self.model.as_ref() else {
+        let Some(model) = self.core.model.as_ref() else {
             return self.error(&format!("{F}: no values: the model failed to initialize"));
         };
         let eval = |m: &Model| -> Vec<f64> {
@@ -994,13 +986,8 @@ impl Instance {
     pub fn snapshot(&self) -> Result<Snapshot, Status> {
         self.allowed("fmi2GetFMUstate", ANY_OPEN)?;
         Ok(Snapshot {
-            state: self.state,
-            params: self.params.clone(),
-            inputs: self.inputs,
             input_rates: self.rates(),
-            start_time: self.start_time,
-            model: self.model.clone(),
-            dirty: self.dirty,
+            ..self.core.clone()
         })
     }
 
@@ -1038,13 +1025,7 @@ impl Instance {
                 s.state
             ));
         }
-        self.state = s.state;
-        self.params = s.params.clone();
-        self.inputs = s.inputs;
-        self.input_rates = s.input_rates;
-        self.start_time = s.start_time;
-        self.model = s.model.clone();
-        self.dirty = s.dirty;
+        self.core = s.clone();
         Status::Ok
     }
 
@@ -1052,14 +1033,18 @@ impl Instance {
     pub fn last_successful_time(&self) -> Result<f64, Status> {
         self.cs_only("fmi2GetRealStatus")?;
         self.allowed("fmi2GetRealStatus", STATUS)?;
-        Ok(self.model.as_ref().map_or(self.start_time, |m| m.time()))
+        Ok(self
+            .core
+            .model
+            .as_ref()
+            .map_or(self.core.start_time, |m| m.time()))
     }
 
     /// fmi2GetBooleanStatus(fmi2Terminated).
     pub fn terminated(&self) -> Result<bool, Status> {
         self.cs_only("fmi2GetBooleanStatus")?;
         self.allowed("fmi2GetBooleanStatus", STATUS)?;
-        Ok(self.state == State::Terminated)
+        Ok(self.core.state == State::Terminated)
     }
 }
 

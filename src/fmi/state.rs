@@ -70,6 +70,19 @@ fn state_from(code: u8) -> Option<State> {
 }
 
 impl Snapshot {
+    /// A freshly instantiated (or reset) instance: default parameters and inputs, no model.
+    pub fn instantiated() -> Snapshot {
+        Snapshot {
+            state: State::Instantiated,
+            params: Parameters::default(),
+            inputs: Inputs::default(),
+            input_rates: [0.0; 3],
+            start_time: 0.0,
+            model: None,
+            dirty: true,
+        }
+    }
+
     /// The state of a Co-Simulation instance stepping `model` (its parameters, inputs and
     /// input rates are the model's).
     pub fn stepping(model: Model, start_time: f64) -> Snapshot {
