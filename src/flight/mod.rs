@@ -7,6 +7,8 @@
 
 pub mod frames;
 pub mod inflow;
+pub mod multiblade;
+pub mod pitt_peters;
 pub mod response;
 pub mod strip;
 

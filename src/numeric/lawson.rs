@@ -42,6 +42,10 @@ pub fn propagator(w: f64, zeta: f64, tau: f64) -> [f64; 4] {
 pub struct Lawson4 {
     w: Vec<f64>,
     zeta: f64,
+    /// Trailing first-order components after the oscillators' pairs, advanced by the
+    /// classical RK4 (Lawson's scheme with A = 0 on them: E = I), ours for a rotor's inflow
+    /// states.
+    plain: usize,
     /// The step the propagators are for.
     h: f64,
     e_half: Vec<[f64; 4]>,
@@ -63,10 +67,10 @@ struct Scratch {
 }
 
 impl Scratch {
-    fn new(n: usize) -> Scratch {
-        let v = || vec![0.0; 2 * n];
+    fn new(n: usize, plain: usize) -> Scratch {
+        let v = || vec![0.0; 2 * n + plain];
         Scratch {
-            f: vec![0.0; n],
+            f: vec![0.0; n + plain],
             k1: v(),
             k2: v(),
             k3: v(),
@@ -78,21 +82,31 @@ impl Scratch {
     }
 }
 
-/// `out = E x` for the block propagators `e` (x, out interleaved pairs).
+/// `out = E x` for the block propagators `e` (x, out interleaved pairs, then the plain
+/// components, which E leaves as they are).
 fn apply(e: &[[f64; 4]], x: &[f64], out: &mut [f64]) {
     for (i, m) in e.iter().enumerate() {
         let (a, b) = (x[2 * i], x[2 * i + 1]);
         out[2 * i] = m[0] * a + m[1] * b;
         out[2 * i + 1] = m[2] * a + m[3] * b;
     }
+    let m = 2 * e.len();
+    out[m..].copy_from_slice(&x[m..]);
 }
 
 impl Lawson4 {
     /// Oscillators of circular frequencies `w` (> 0) and common damping ratio `zeta`.
     pub fn new(w: Vec<f64>, zeta: f64) -> Lawson4 {
+        Self::with_plain(w, zeta, 0)
+    }
+
+    /// The oscillators of [`Lawson4::new`] followed by `plain` first-order components
+    /// y' = g(t, y) (classical RK4 on them).
+    pub fn with_plain(w: Vec<f64>, zeta: f64, plain: usize) -> Lawson4 {
         Lawson4 {
             w,
             zeta,
+            plain,
             h: f64::NAN,
             e_half: Vec::new(),
             e_full: Vec::new(),
@@ -122,7 +136,8 @@ impl Lawson4 {
     }
 
     /// One step of `h` from `(t, y)` in place; `force(t, y, f)` writes the modal forces fᵢ
-    /// (the accelerations beyond the oscillators' own) into `f` (length [`Lawson4::len`]).
+    /// (the accelerations beyond the oscillators' own) into `f` (length [`Lawson4::len`]),
+    /// followed by the plain components' derivatives.
     /// Allocates nothing once the scratch exists (the first step).
     pub fn step(
         &mut self,
@@ -133,10 +148,11 @@ impl Lawson4 {
     ) {
         self.prepare(h);
         let n = self.len();
-        let m = 2 * n;
+        let plain = self.plain;
+        let m = 2 * n + plain;
         let sc = &mut self.scratch;
-        if sc.f.len() != n {
-            *sc = Scratch::new(n);
+        if sc.f.len() != n + plain {
+            *sc = Scratch::new(n, plain);
         }
         let Scratch {
             f,
@@ -154,6 +170,7 @@ impl Lawson4 {
                 k[2 * i] = 0.0;
                 k[2 * i + 1] = f[i];
             }
+            k[2 * n..].copy_from_slice(&f[n..]);
         };
         force(t, y, f);
         as_k(f, k1);
@@ -292,5 +309,35 @@ mod tests {
         let err = (y[0] - exact(1.0)).abs();
         assert!(err < 1e-5, "{err}");
         assert!(est > 0.0 && est < 1e-4, "{est}");
+    }
+
+    /// A plain component coupled to an oscillator: ẋ = −a x drives q̈ + ω²q = x; closed
+    /// form x = e^{−at}, q = (e^{−at} − cos ωt + (a/ω) sin ωt)/(ω² + a²) from rest. Fourth
+    /// order in both.
+    #[test]
+    fn plain_components_are_classical_rk4() {
+        let (w, a): (f64, f64) = (4.0, 1.5);
+        let t_end = 2.0;
+        let x_exact = (-a * t_end).exp();
+        let q_exact =
+            ((-a * t_end).exp() - (w * t_end).cos() + a / w * (w * t_end).sin()) / (w * w + a * a);
+        let run = |n: usize| {
+            let mut l = Lawson4::with_plain(vec![w], 0.0, 1);
+            let mut y = vec![0.0, 0.0, 1.0];
+            let h = t_end / n as f64;
+            for k in 0..n {
+                l.step(k as f64 * h, h, &mut y, &mut |_, y, f| {
+                    f[0] = y[2];
+                    f[1] = -a * y[2];
+                });
+            }
+            ((y[0] - q_exact).abs(), (y[2] - x_exact).abs())
+        };
+        let ((q1, x1), (q2, x2)) = (run(40), run(80));
+        for (e1, e2) in [(q1, q2), (x1, x2)] {
+            let order = (e1 / e2).log2();
+            assert!((3.7..4.4).contains(&order), "order {order} ({e1}, {e2})");
+        }
+        assert!(q2 < 1e-6 && x2 < 1e-7, "{q2} {x2}");
     }
 }

@@ -1,0 +1,142 @@
+//! Pitt–Peters three-state dynamic inflow (D. M. Pitt and D. A. Peters, "Theoretical
+//! prediction of dynamic-inflow derivatives", Vertica 5 (1981) 21–34; in the mass-flow form of
+//! D. A. Peters and N. HaQuang, "Dynamic inflow for practical applications", J. AHS 33(4)
+//! (1988) 64–68; also Johnson, *Rotorcraft Aeromechanics*, 2013, §11.3):
+//!
+//! ```text
+//! M ν̇ + V L⁻¹ ν = C,        ν = (ν0, νs, νc),  C = (C_T, C_s, C_c),  ˙ = d/d(Ωt),
+//! M = diag(8/(3π), 16/(45π), 16/(45π)),
+//! L = [ 1/2        0          (15π/64) X ]
+//!     [ 0          2(1 + X²)  0          ]        X = tan(χ/2) = μ/(V_T + |λ|),
+//!     [ (15π/64) X 0          2(1 − X²)  ]
+//! V = diag(V_T, V_m, V_m),   V_T = √(μ² + λ²),   V_m = (μ² + λ(λ + ν0))/V_T,
+//! ```
+//!
+//! with λ = λ_c + ν0 the whole inflow ratio through the disc (λ_c the climb ratio), μ the
+//! advance ratio and χ the wake skew angle (0 in hover, 90° edgewise). The inflow is
+//! λ(r, ψ) = ν0 + (r/R)(νs sin ψ + νc cos ψ). The forcing is the rotor's aerodynamic thrust and
+//! first-harmonic moments of its normal load, each over ρπR²(ΩR)² (× R for the moments):
+//!
+//! ```text
+//! C_T = Σₖ ∫ L dr / (ρπR²(ΩR)²),   C_s = Σₖ sin ψₖ ∫ L r dr / (ρπR²(ΩR)²R),   C_c likewise with cos ψₖ.
+//! ```
+//!
+//! Ours: the signs. C_s and C_c are defined so that more lift on the advancing side (ψ = 90°)
+//! or over the tail (ψ = 0) induces more downwash there (Peters' forcing (C_T, −C_L, −C_M) in
+//! these terms); |λ| in X keeps the skew finite in a descent through the disc (outside the
+//! model's range, vortex ring).
+//!
+//! In hover (μ = λ_c = 0) the steady state is ν0 = C_T/(2ν0), ν0 = √(C_T/2) (momentum
+//! theory), and a perturbation relaxes with the mass term M₁₁ = 8/(3π).
+
+use std::f64::consts::PI;
+
+/// The apparent mass diagonal M of the three states.
+pub const MASS: [f64; 3] = [8.0 / (3.0 * PI), 16.0 / (45.0 * PI), 16.0 / (45.0 * PI)];
+
+/// The flight condition the inflow equations see: advance ratio μ and climb ratio λ_c
+/// (both over ΩR; climb positive, the flow down through the disc).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Condition {
+    pub mu: f64,
+    pub climb: f64,
+}
+
+/// dν/d(Ωt) = M⁻¹ (C − V L⁻¹ ν) at the state `nu` under the loading `c` = (C_T, C_s, C_c).
+pub fn rate(nu: [f64; 3], c: [f64; 3], cond: Condition) -> [f64; 3] {
+    let lambda = cond.climb + nu[0];
+    let mu = cond.mu;
+    let vt = (mu * mu + lambda * lambda).sqrt();
+    let (vt, vm) = if vt > 0.0 {
+        (vt, (mu * mu + lambda * (lambda + nu[0])) / vt)
+    } else {
+        (0.0, 0.0)
+    };
+    let x = if mu > 0.0 {
+        mu / (vt + lambda.abs())
+    } else {
+        0.0
+    };
+    // L⁻¹ in closed form: the (0, c) block is 2 × 2, the s entry alone.
+    let (a, b, d) = (0.5, 15.0 * PI / 64.0 * x, 2.0 * (1.0 - x * x));
+    let det = a * d - b * b;
+    let l_s = 2.0 * (1.0 + x * x);
+    let li0 = (d * nu[0] - b * nu[2]) / det;
+    let lic = (-b * nu[0] + a * nu[2]) / det;
+    let lis = nu[1] / l_s;
+    [
+        (c[0] - vt * li0) / MASS[0],
+        (c[1] - vm * lis) / MASS[1],
+        (c[2] - vm * lic) / MASS[2],
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Hover: the steady state of the ν0 equation is momentum theory's √(C_T/2) and the
+    /// harmonics answer their moments with L = 2 (ν_s = C_s/ν0 from V_m = 2ν0).
+    #[test]
+    fn hover_is_momentum_theory() {
+        let ct = 0.0045;
+        let nu0 = (ct / 2.0_f64).sqrt();
+        let hover = Condition {
+            mu: 0.0,
+            climb: 0.0,
+        };
+        let (cs, cc) = (2e-4, -1e-4);
+        let r = rate([nu0, cs / nu0, cc / nu0], [ct, cs, cc], hover);
+        for v in r {
+            assert!(v.abs() < 1e-15, "{r:?}");
+        }
+        // The mass term: in hover M₁₁ ν̇0 = C_T − 2ν0² (V_T = ν0), so a small excess δ of ν0
+        // under the same thrust decays at dδ/dτ = −4ν0 δ / M₁₁.
+        let d = 1e-8; // the quadratic remainder is δ/(2ν0) ≈ 1e-7 relative
+        let r = rate([nu0 + d, 0.0, 0.0], [ct, 0.0, 0.0], hover);
+        let expected = -(2.0 * 2.0 * nu0) * d / MASS[0];
+        assert!(
+            (r[0] - expected).abs() < 1e-4 * expected.abs(),
+            "{} {expected}",
+            r[0]
+        );
+    }
+
+    /// In forward flight the rate vanishes at the fixed point ν = L V⁻¹ C, found here by
+    /// iteration with L built as the matrix of the module documentation (not inverted by
+    /// hand, as `rate` does).
+    #[test]
+    fn steady_state_is_l_v_inverse_c() {
+        for &(mu, climb) in &[(0.1, 0.01), (0.3, -0.002), (0.2, 0.05)] {
+            let cond = Condition { mu, climb };
+            let c = [0.005, 3e-4, -2e-4];
+            // Fixed point ν = L V⁻¹ C (V depends on ν0: iterate).
+            let mut nu = [0.05, 0.0, 0.0];
+            for _ in 0..200 {
+                let lambda = climb + nu[0];
+                let vt = (mu * mu + lambda * lambda).sqrt();
+                let vm = (mu * mu + lambda * (lambda + nu[0])) / vt;
+                let x = mu / (vt + lambda.abs());
+                let b = 15.0 * PI / 64.0 * x;
+                let l = nalgebra::Matrix3::new(
+                    0.5,
+                    0.0,
+                    b,
+                    0.0,
+                    2.0 * (1.0 + x * x),
+                    0.0,
+                    b,
+                    0.0,
+                    2.0 * (1.0 - x * x),
+                );
+                let v = nalgebra::Vector3::new(c[0] / vt, c[1] / vm, c[2] / vm);
+                let next = l * v;
+                nu = [next.x, next.y, next.z];
+            }
+            let r = rate(nu, c, cond);
+            for v in r {
+                assert!(v.abs() < 1e-12, "mu {mu}: {r:?}");
+            }
+        }
+    }
+}
