@@ -32,13 +32,13 @@ pub fn coordinates(v: &[f64], sc: &[(f64, f64)]) -> [f64; 4] {
         // (−1)ᵏ with k counted from 1.
         cd += if k % 2 == 0 { -x } else { x };
     }
-    let d = if v.len() % 2 == 0 { cd / n } else { 0.0 };
+    let d = if v.len().is_multiple_of(2) { cd / n } else { 0.0 };
     [c0 / n, 2.0 * cc / n, 2.0 * cs / n, d]
 }
 
 /// The per-blade values of the coordinates `m` (the inverse for N = 3, 4).
 pub fn blade_values(m: [f64; 4], sc: &[(f64, f64)]) -> Vec<f64> {
-    let even = sc.len() % 2 == 0;
+    let even = sc.len().is_multiple_of(2);
     sc.iter()
         .enumerate()
         .map(|(k, &(s, c))| {
