@@ -18,6 +18,8 @@
    fmi2DoStep + one fmi2GetReal of the seven outputs), printed as ratios.
 6. Forward flight (issue 12): the fmi_bench step of part 5 at mu = 0.2 with cyclic against the
    hover step.
+7. The rotor (issue 13): at the same flight condition, four blades with Pitt-Peters inflow in
+   one instance against one blade, both read for their hub outputs.
 
 Nothing here asserts on wall time: every ratio is between numbers measured in this run.
 """
@@ -64,6 +66,9 @@ REAL_BLADE = "blades/certtest01_nonunif_blade/Test01_nonunif_blade.bmi"
 REAL_BLADE_PATH = ROOT / "tests" / "data" / REAL_BLADE
 SEVEN = ("tip.w", "tip.w_dot", "tip.theta", "tip.theta_dot", "root.shear", "root.flap_moment",
          "root.torque")
+# The hub outputs a fuselage model reads from the rotor (issue 13).
+HUB_OUTPUTS = ("hub.force[1]", "hub.force[2]", "hub.force[3]", "hub.moment[1]", "hub.moment[2]",
+               "hub.moment[3]", "rotor.shaft_torque")
 ACCURACY = 1e-6  # of the peak |tip.w|
 
 TARGETS = {
@@ -367,22 +372,30 @@ def fmi_real(quick):
                               md.coSimulation.modelIdentifier + ".so")
         uri = pathlib.Path(tmp, "resources").as_uri()
         outs = ",".join(str(vr[n]) for n in SEVEN)
+        hub_outs = ",".join(str(vr[n]) for n in HUB_OUTPUTS)
+        flight = [f"i:{vr['aero.model']}=3", f"r:{vr['hub.velocity[1]']}=43.7",
+                  f"r:{vr['rotor.cyclic_sin']}=-0.04"]
         configs = {
             "default": [],
             "real": [f"s:{vr['blade.properties']}={REAL_BLADE}", f"i:{vr['solver.elements']}=40",
                      f"i:{vr['solver.property_sampling']}=1"],
             # Issue 12: forward flight at mu = 0.2 with cyclic, the paper's blade.
-            "flight": [f"i:{vr['aero.model']}=3", f"r:{vr['hub.velocity[1]']}=43.7",
-                       f"r:{vr['rotor.cyclic_sin']}=-0.04"],
+            "flight": flight,
+            # Issue 13: the same flight condition, one blade and a four-blade rotor with
+            # Pitt-Peters inflow, each read for its hub outputs.
+            "flight_hub": flight,
+            "rotor4": flight + [f"i:{vr['rotor.blades']}=4", f"i:{vr['rotor.inflow']}=2"],
         }
+        out_of = {"flight_hub": hub_outs, "rotor4": hub_outs}
         inits, steps = ("10", "100000") if quick else ("20", "1000000")
         # A forward-flight step costs about a thousand hover steps: fewer of them.
         flight_steps = "2000" if quick else "20000"
         res = {name: [] for name in configs}
         for _ in range(1 if quick else 2):
             for name, sets in configs.items():
-                n = flight_steps if name == "flight" else steps
-                cmd = [str(FMI_BENCH), str(binary), uri, md.guid, inits, n, outs, *sets]
+                n = flight_steps if name in ("flight", "flight_hub", "rotor4") else steps
+                o = out_of.get(name, outs)
+                cmd = [str(FMI_BENCH), str(binary), uri, md.guid, inits, n, o, *sets]
                 log(f"[fmi] {FMI_BENCH.name} ({name}) {inits} inits, {n} steps")
                 r = subprocess.run(cmd, capture_output=True, text=True)
                 if r.returncode != 0:
@@ -666,6 +679,7 @@ def report(results):
     add("")
     lines.extend(real_blade_report(results))
     lines.extend(forward_flight_report(results))
+    lines.extend(rotor_report(results))
     add("")
     add("Targets (issues 7 and 14):")
     lines.extend(targets)
@@ -734,6 +748,23 @@ def forward_flight_report(results):
     return ["Forward flight (issue 12), FMI fmi2DoStep(1 ms) + fmi2GetReal(7 outputs), best of repeats",
             f"  hover (exact) {fmt_ns(hover)}, forward flight mu = 0.2 {fmt_ns(flight)}: "
             f"{flight / hover:.0f}x; real-time factor {1e6 / flight:.0f} (1 ms steps)"]
+
+
+def rotor_report(results):
+    """Issue 13's acceptance: a four-blade rotor with Pitt-Peters inflow through fmi2DoStep
+    + fmi2GetReal of the hub outputs, against one blade in the same flight condition and
+    run, at most 4.5x (the modal analysis is done once; the four blades' strip loads are the
+    cost)."""
+    fi = results["fmi_real"]
+    if not fi.get("available") or "rotor4" not in fi:
+        return ["Rotor (issue 13): unavailable"]
+    one, four = fi["flight_hub"]["ns_per_step_min"], fi["rotor4"]["ns_per_step_min"]
+    i1, i4 = fi["flight_hub"]["init_min_s"], fi["rotor4"]["init_min_s"]
+    ratio = four / one
+    return ["Rotor (issue 13), FMI fmi2DoStep(1 ms) + fmi2GetReal(hub outputs), mu = 0.2, best of repeats",
+            f"  one blade {fmt_ns(one)}, four blades + Pitt-Peters {fmt_ns(four)}: {ratio:.2f}x "
+            f"(target <= 4.5x: {'met' if ratio <= 4.5 else 'NOT met'}); "
+            f"init {i1 * 1e3:.2f} ms vs {i4 * 1e3:.2f} ms ({i4 / i1:.2f}x)"]
 
 
 def jsonable(o):

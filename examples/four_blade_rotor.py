@@ -1,22 +1,21 @@
-"""A four-blade rotor from four instances of the one-blade FMU, stepped together in one
-process, and the hub loads they add up to.
+"""A four-blade rotor as one FMU instance (rotor.blades = 4), and the hub loads of its blades.
 
     python examples/four_blade_rotor.py [--stop 2] [--step 1e-3] [--host fmpy|libcosim|both]
                                         [--set NAME=VALUE ...] [--out out]
 
-Blade k (k = 0..3) has rotor.azimuth = k pi/2, which phases its gust V_inf sin(Omega t + psi_k);
-its azimuth at time t is psi_k(t) = Omega t + psi_k (Omega = rotor.omega). Hub frame: z up
-(thrust), x toward azimuth 0 (aft, over the tail), y toward azimuth 90 deg, so that blade k's
-span points along (cos psi_k(t), sin psi_k(t), 0). A blade whose root flap moment M_k is
-positive tip-up pushes the hub with the moment M_k (sin psi_k, -cos psi_k, 0):
+The FMU places blade k (k = 0..3) at psi_k = rotor.azimuth + k pi/2, which phases its gust
+V_inf sin(Omega t + psi_k); it reports each blade's outputs as blade[k+1].* and the rotor's
+thrust as rotor.thrust (the root shears summed). This example sums the hub moments itself
+from the blades' flap moments, in its own frame: z up (thrust), x toward azimuth 0 (aft, over
+the tail), y toward azimuth 90 deg, so that blade k's span points along (cos psi_k(t),
+sin psi_k(t), 0). A blade whose root flap moment M_k is positive tip-up pushes the hub with the
+moment M_k (sin psi_k, -cos psi_k, 0):
 
-    thrust          T   = sum_k root.shear_k
-    roll moment     M_x = sum_k M_k sin psi_k(t)     (about x, the longitudinal axis)
-    pitch moment    M_y = -sum_k M_k cos psi_k(t)    (about y, the lateral axis)
-
-fmpy drives four FMU2Slave instances (one shared library, four fmi2Component); with
---host libcosim the same rotor runs as four slaves of one libcosim execution (libcosimpy).
-Each writes one CSV row per communication point to OUT/four_blade_rotor[_libcosim].csv.
+fmpy drives one FMU2Slave; with --host libcosim the same rotor runs as one slave of a
+libcosim execution (libcosimpy). Each writes one CSV row per communication point to
+OUT/four_blade_rotor[_libcosim].csv. (Until issue 13 this example stepped four single-blade
+instances; tests/python/test_rotor.py keeps that as the check that one N = 4 instance equals
+four N = 1 instances.)
 """
 import argparse
 import csv
@@ -27,7 +26,8 @@ import sys
 
 HERE = pathlib.Path(__file__).resolve().parent
 BLADES = 4
-OUTPUTS = ["root.shear", "root.flap_moment"]
+OUTPUTS = ([f"blade[{k}].root.shear" for k in range(1, BLADES + 1)]
+           + [f"blade[{k}].root.flap_moment" for k in range(1, BLADES + 1)] + ["rotor.thrust"])
 
 
 sys.path.insert(0, str(HERE))
@@ -39,7 +39,8 @@ def azimuths():
 
 
 def hub_loads(t, omega, shear, flap):
-    """Thrust and hub roll/pitch moments from the blades' root shear and flap moment."""
+    """Thrust and hub roll/pitch moments (this example's frame) from the blades' root shear
+    and flap moment."""
     psi = [omega * t + p for p in azimuths()]
     thrust = sum(shear)
     roll = sum(m * math.sin(a) for m, a in zip(flap, psi))
@@ -58,7 +59,7 @@ def start_values(md, extra):
 
 
 def run_fmpy(fmu, stop, step, extra):
-    """Four FMU2Slave instances of one extracted FMU, stepped in lockstep."""
+    """One FMU2Slave with rotor.blades = 4."""
     import fmpy
     from fmpy.fmi2 import FMU2Slave
     from fmpy.model_description import read_model_description
@@ -66,40 +67,31 @@ def run_fmpy(fmu, stop, step, extra):
     md = read_model_description(fmu)
     variables, omega = start_values(md, extra)
     unzipdir = fmpy.extract(fmu)
-    blades = []
+    rotor = None
     try:
-        for k, psi in enumerate(azimuths()):
-            blade = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
-                              modelIdentifier=md.coSimulation.modelIdentifier,
-                              instanceName=f"blade{k + 1}")
-            blade.instantiate()
-            blades.append(blade)
-            for name, value in {**extra, "rotor.azimuth": psi}.items():
-                v = variables[name]
-                setter = {"Real": blade.setReal, "Integer": blade.setInteger,
-                          "Enumeration": blade.setInteger, "Boolean": blade.setBoolean,
-                          "String": blade.setString}[v.type]
-                setter([v.valueReference], [value])
-            blade.setupExperiment(startTime=0.0, stopTime=stop)
-            blade.enterInitializationMode()
-            blade.exitInitializationMode()
+        rotor = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
+                          modelIdentifier=md.coSimulation.modelIdentifier, instanceName="rotor")
+        rotor.instantiate()
+        for name, value in {**extra, "rotor.blades": BLADES}.items():
+            v = variables[name]
+            setter = {"Real": rotor.setReal, "Integer": rotor.setInteger,
+                      "Enumeration": rotor.setInteger, "Boolean": rotor.setBoolean,
+                      "String": rotor.setString}[v.type]
+            setter([v.valueReference], [value])
+        rotor.setupExperiment(startTime=0.0, stopTime=stop)
+        rotor.enterInitializationMode()
+        rotor.exitInitializationMode()
         refs = [variables[o].valueReference for o in OUTPUTS]
-        n = round(stop / step)
         rows = []
-        for k in range(n + 1):
-            t = k * step
+        for k in range(round(stop / step) + 1):
             if k > 0:
-                for blade in blades:
-                    # Time as a count of steps: no round-off accumulates in the host.
-                    blade.doStep(currentCommunicationPoint=(k - 1) * step,
-                                 communicationStepSize=step)
-            values = [blade.getReal(refs) for blade in blades]
-            rows.append(row(t, omega, [v[0] for v in values], [v[1] for v in values]))
-        for blade in blades:
-            blade.terminate()
+                # Time as a count of steps: no round-off accumulates in the host.
+                rotor.doStep(currentCommunicationPoint=(k - 1) * step, communicationStepSize=step)
+            rows.append(row(k * step, omega, rotor.getReal(refs)))
+        rotor.terminate()
     finally:
-        for blade in blades:
-            blade.freeInstance()
+        if rotor is not None:
+            rotor.freeInstance()
         import shutil
 
         shutil.rmtree(unzipdir, ignore_errors=True)
@@ -107,7 +99,7 @@ def run_fmpy(fmu, stop, step, extra):
 
 
 def run_libcosim(fmu, stop, step, extra):
-    """The same rotor as four slaves of one libcosim execution (integer-nanosecond time;
+    """The same rotor as one slave of a libcosim execution (integer-nanosecond time;
     rows start after the first step, where libcosim initializes)."""
     from fmpy.model_description import read_model_description
     from libcosimpy.CosimExecution import CosimExecution
@@ -120,23 +112,19 @@ def run_libcosim(fmu, stop, step, extra):
     log_output_level(CosimLogLevel.ERROR)  # one warning per Enumeration variable otherwise
     step_ns = round(step * 1e9)
     execution = CosimExecution.from_step_size(step_size=step_ns)
-    slaves, indices = [], []
-    for k, psi in enumerate(azimuths()):
-        slave = CosimLocalSlave(fmu_path=os.path.abspath(fmu), instance_name=f"blade{k + 1}")
-        slaves.append(slave)  # keep it alive as long as the execution
-        index = execution.add_local_slave(local_slave=slave)
-        if index < 0:
-            sys.exit("libcosim could not load the FMU")
-        indices.append(index)
-        for name, value in {**extra, "rotor.azimuth": psi}.items():
-            v = variables[name]
-            setter = {"Real": execution.real_initial_value,
-                      "Integer": execution.integer_initial_value,
-                      "Enumeration": execution.integer_initial_value,
-                      "Boolean": execution.boolean_initial_value,
-                      "String": execution.string_initial_value}[v.type]
-            if not setter(index, v.valueReference, value):
-                sys.exit(f"libcosim refused {name} = {value}")
+    slave = CosimLocalSlave(fmu_path=os.path.abspath(fmu), instance_name="rotor")
+    index = execution.add_local_slave(local_slave=slave)
+    if index < 0:
+        sys.exit("libcosim could not load the FMU")
+    for name, value in {**extra, "rotor.blades": BLADES}.items():
+        v = variables[name]
+        setter = {"Real": execution.real_initial_value,
+                  "Integer": execution.integer_initial_value,
+                  "Enumeration": execution.integer_initial_value,
+                  "Boolean": execution.boolean_initial_value,
+                  "String": execution.string_initial_value}[v.type]
+        if not setter(index, v.valueReference, value):
+            sys.exit(f"libcosim refused {name} = {value}")
     observer = CosimObserver.create_last_value()
     execution.add_observer(observer=observer)
     refs = [variables[o].valueReference for o in OUTPUTS]
@@ -145,13 +133,15 @@ def run_libcosim(fmu, stop, step, extra):
         if not execution.step(1):
             sys.exit(f"libcosim step {k} failed: {execution.status()}")
         t = execution.status().current_time * 1e-9
-        values = [observer.last_real_values(i, refs) for i in indices]
-        rows.append(row(t, omega, [v[0] for v in values], [v[1] for v in values]))
+        rows.append(row(t, omega, observer.last_real_values(index, refs)))
     return rows
 
 
-def row(t, omega, shear, flap):
-    thrust, roll, pitch = hub_loads(t, omega, shear, flap)
+def row(t, omega, values):
+    """The CSV row of one communication point: the FMU's blade outputs and thrust, and the
+    hub moments summed here from the blades' flap moments."""
+    shear, flap, thrust = values[:BLADES], values[BLADES:2 * BLADES], values[2 * BLADES]
+    _, roll, pitch = hub_loads(t, omega, shear, flap)
     return [t, omega * t, *shear, *flap, thrust, roll, pitch]
 
 
@@ -197,12 +187,14 @@ def main(argv=None):
     ap.add_argument("--step", type=float, default=1e-3)
     ap.add_argument("--host", choices=["fmpy", "libcosim", "both"], default="both")
     ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
-                    help="a start value for all four blades (not rotor.azimuth)")
+                    help="a start value for the rotor (rotor.azimuth: blade 1's)")
     ap.add_argument("--out", default="out")
     args = ap.parse_args(argv)
     extra = typed_start_values(args.fmu, args.set)
     if "rotor.azimuth" in extra:
-        sys.exit("rotor.azimuth is set per blade by this example")
+        sys.exit("the example's hub moments take blade 1 at rotor.azimuth = 0")
+    if "rotor.blades" in extra:
+        sys.exit("rotor.blades is the example's: 4")
     out = pathlib.Path(args.out)
     if args.host in ("fmpy", "both"):
         rows = run_fmpy(args.fmu, args.stop, args.step, extra)

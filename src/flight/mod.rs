@@ -10,6 +10,7 @@ pub mod inflow;
 pub mod multiblade;
 pub mod pitt_peters;
 pub mod response;
+pub mod rotor;
 pub mod strip;
 
 pub use response::{FlightOutputs, FlightResponse, FlightSetup, InflowModel, PROBES};

@@ -32,7 +32,11 @@ pub fn coordinates(v: &[f64], sc: &[(f64, f64)]) -> [f64; 4] {
         // (−1)ᵏ with k counted from 1.
         cd += if k % 2 == 0 { -x } else { x };
     }
-    let d = if v.len().is_multiple_of(2) { cd / n } else { 0.0 };
+    let d = if v.len().is_multiple_of(2) {
+        cd / n
+    } else {
+        0.0
+    };
     [c0 / n, 2.0 * cc / n, 2.0 * cs / n, d]
 }
 

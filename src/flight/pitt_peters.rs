@@ -6,9 +6,9 @@
 //! ```text
 //! M ν̇ + V L⁻¹ ν = C,        ν = (ν0, νs, νc),  C = (C_T, C_s, C_c),  ˙ = d/d(Ωt),
 //! M = diag(8/(3π), 16/(45π), 16/(45π)),
-//! L = [ 1/2        0          (15π/64) X ]
-//!     [ 0          2(1 + X²)  0          ]        X = tan(χ/2) = μ/(V_T + |λ|),
-//!     [ (15π/64) X 0          2(1 − X²)  ]
+//! L = [ 1/2        0          −(15π/64) X ]
+//!     [ 0          2(1 + X²)  0           ]        X = tan(χ/2) = μ/(V_T + |λ|),
+//!     [ (15π/64) X 0          2(1 − X²)   ]
 //! V = diag(V_T, V_m, V_m),   V_T = √(μ² + λ²),   V_m = (μ² + λ(λ + ν0))/V_T,
 //! ```
 //!
@@ -22,8 +22,11 @@
 //! ```
 //!
 //! Ours: the signs. C_s and C_c are defined so that more lift on the advancing side (ψ = 90°)
-//! or over the tail (ψ = 0) induces more downwash there (Peters' forcing (C_T, −C_L, −C_M) in
-//! these terms); |λ| in X keeps the skew finite in a descent through the disc (outside the
+//! or over the tail (ψ = 0) induces more downwash there: Peters' forcing (C_T, C_L, C_M), roll
+//! right and pitch nose-up positive, is (C_T, −C_s, −C_c) in these terms, so his symmetric L
+//! with L₂₂, L₃₃ < 0 becomes the L above, whose (0, c) block keeps a positive determinant
+//! ½·2(1 − X²) + (15πX/64)² at every skew; the thrust drives νc > 0 (Glauert's inflow rising
+//! toward the tail). |λ| in X keeps the skew finite in a descent through the disc (outside the
 //! model's range, vortex ring).
 //!
 //! In hover (μ = λ_c = 0) the steady state is ν0 = C_T/(2ν0), ν0 = √(C_T/2) (momentum
@@ -57,11 +60,11 @@ pub fn rate(nu: [f64; 3], c: [f64; 3], cond: Condition) -> [f64; 3] {
     } else {
         0.0
     };
-    // L⁻¹ in closed form: the (0, c) block is 2 × 2, the s entry alone.
+    // L⁻¹ in closed form: the (0, c) block [[a, −b], [b, d]] is 2 × 2, the s entry alone.
     let (a, b, d) = (0.5, 15.0 * PI / 64.0 * x, 2.0 * (1.0 - x * x));
-    let det = a * d - b * b;
+    let det = a * d + b * b;
     let l_s = 2.0 * (1.0 + x * x);
-    let li0 = (d * nu[0] - b * nu[2]) / det;
+    let li0 = (d * nu[0] + b * nu[2]) / det;
     let lic = (-b * nu[0] + a * nu[2]) / det;
     let lis = nu[1] / l_s;
     [
@@ -121,7 +124,7 @@ mod tests {
                 let l = nalgebra::Matrix3::new(
                     0.5,
                     0.0,
-                    b,
+                    -b,
                     0.0,
                     2.0 * (1.0 + x * x),
                     0.0,

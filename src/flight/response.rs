@@ -176,8 +176,10 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 
 /// The span integrals of the section loads that the root loads are made of.
 #[derive(Debug, Clone, Copy, Default)]
-struct Integrals {
-    lift: f64,
+pub(crate) struct Integrals {
+    pub(crate) lift: f64,
+    /// ∫ r F_n dr of the aerodynamic normal load about the hub centre (Pitt–Peters' forcing).
+    pub(crate) lift_moment: f64,
     normal: f64,
     normal_moment: f64,
     inplane: f64,
@@ -404,20 +406,50 @@ impl FlightResponse {
         self.last_error = e;
     }
 
+    /// The modal state, interleaved (q₀, q̇₀, q₁, q̇₁, …).
+    pub(crate) fn y(&self) -> &[f64] {
+        &self.y
+    }
+
+    /// Set the interleaved modal state.
+    pub(crate) fn set_y(&mut self, y: &[f64]) {
+        self.y.copy_from_slice(y);
+    }
+
+    /// The kept modes' circular frequencies, rad/s.
+    pub(crate) fn frequencies(&self) -> &[f64] {
+        &self.w
+    }
+
+    /// What the response was set up with.
+    pub(crate) fn setup(&self) -> &FlightSetup {
+        &self.setup
+    }
+
+    /// The inputs and their rates.
+    pub(crate) fn inputs_and_rates(&self) -> (Inputs, Inputs) {
+        (self.inputs, self.rates)
+    }
+
+    /// R = root offset + length, m.
+    pub(crate) fn radius(&self) -> f64 {
+        self.radius
+    }
+
     /// ψ at time t, rad (not wrapped).
-    fn azimuth(&self, t: f64) -> f64 {
+    pub(crate) fn azimuth(&self, t: f64) -> f64 {
         self.setup.omega * t + self.setup.azimuth0
     }
 
-    /// Modal forces `f` at (t, y), the inputs at `inputs`; the span integrals and the probe
-    /// values into `out` when asked.
-    fn forces(
+    /// Modal forces `f` at (t, y), the inputs at `inputs`; the span integrals, and the probe
+    /// values when asked, into `out`.
+    pub(crate) fn forces(
         &self,
         t: f64,
         y: &[f64],
         inputs: &Inputs,
         f: &mut [f64],
-        mut out: Option<(&mut Integrals, &mut FlightOutputs)>,
+        mut out: Option<(&mut Integrals, Option<&mut FlightOutputs>)>,
     ) {
         let s = &self.setup;
         let n = self.n;
@@ -518,6 +550,7 @@ impl FlightResponse {
             }
             if want {
                 ints.lift += gn;
+                ints.lift_moment += st.r * gn;
                 ints.normal_moment += st.x * gn;
                 ints.inplane += gt;
                 ints.inplane_moment += st.x * gt;
@@ -544,8 +577,9 @@ impl FlightResponse {
                 *fi -= s.lag_damping * si * rate;
             }
         }
-        if let Some((ints_out, o)) = out.as_mut() {
+        if let Some((ints_out, probes)) = out.as_mut() {
             **ints_out = ints;
+            let Some(o) = probes else { return };
             for (k, (x, sh)) in self.probes.iter().enumerate() {
                 let r = self.root_offset + x;
                 let (ut, up, theta) = section(*x, r, sh);
@@ -627,7 +661,13 @@ impl FlightResponse {
         let mut f = vec![0.0; n];
         let mut ints = Integrals::default();
         let mut o = FlightOutputs::default();
-        self.forces(t, &self.y, &self.inputs, &mut f, Some((&mut ints, &mut o)));
+        self.forces(
+            t,
+            &self.y,
+            &self.inputs,
+            &mut f,
+            Some((&mut ints, Some(&mut o))),
+        );
         let mut sums = Sums::default();
         for (i, &fi) in f.iter().enumerate() {
             let (q, v) = (self.y[2 * i], self.y[2 * i + 1]);

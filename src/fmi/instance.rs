@@ -127,17 +127,10 @@ fn input_index(name: &str) -> Option<crate::model::Input> {
     crate::model::Input::by_name(name)
 }
 
-/// The continuous-state index of a state variable (modes.q[i] → i − 1, modes.q_dot[i] →
-/// MAX_MODES + i − 1).
+/// The continuous-state index of a state variable (its slot, `model::states`).
 fn state_index(v: &variables::Variable) -> Option<usize> {
     match v.access {
-        Access::Local(_, i) if v.derivative_of.is_none() => {
-            Some(if v.name.starts_with("modes.q_dot[") {
-                variables::MAX_MODES + i
-            } else {
-                i
-            })
-        }
+        Access::Local(_, i) if v.derivative_of.is_none() => Some(i),
         _ => None,
     }
 }

@@ -21,7 +21,7 @@
 use super::description::fnv1a;
 use super::instance::State;
 use crate::model::variables::{Access, Causality, variables};
-use crate::model::{Inputs, Model, Parameters};
+use crate::model::{DynamicState, Inputs, Model, Parameters};
 use crate::response::Azimuth;
 
 const MAGIC: &[u8; 4] = b"RBFS";
@@ -32,7 +32,7 @@ const MAGIC: &[u8; 4] = b"RBFS";
 /// rate, and the forward-flight parameters (issue 12).
 /// 5: after the azimuth carrier, forward flight's last error estimate and the response kind
 /// (1 forward flight, 0 the paper's), so that a restore rebuilds the response it was.
-const VERSION: u32 = 5;
+const VERSION: u32 = 6;
 
 /// Everything an instance holds, as fmi2GetFMUstate copies it.
 #[derive(Debug, Clone)]
@@ -142,18 +142,29 @@ impl Snapshot {
                 for v in t.0 {
                     p.extend_from_slice(&v.to_le_bytes());
                 }
-                let pairs: Vec<(f64, f64)> = m.dynamics().state();
-                p.extend_from_slice(&(pairs.len() as u32).to_le_bytes());
-                for (q, v) in pairs {
-                    p.extend_from_slice(&q.to_le_bytes());
-                    p.extend_from_slice(&v.to_le_bytes());
+                let d = m.dynamic_state();
+                p.extend_from_slice(&(d.pairs.len() as u32).to_le_bytes());
+                for (pairs, a) in d.pairs.iter().zip(&d.carriers) {
+                    p.extend_from_slice(&(pairs.len() as u32).to_le_bytes());
+                    for (q, v) in pairs {
+                        p.extend_from_slice(&q.to_le_bytes());
+                        p.extend_from_slice(&v.to_le_bytes());
+                    }
+                    for v in [a.t, a.sin, a.cos] {
+                        p.extend_from_slice(&v.to_le_bytes());
+                    }
+                    p.extend_from_slice(&a.age.to_le_bytes());
                 }
-                let a = m.dynamics().azimuth_carrier();
-                for v in [a.t, a.sin, a.cos] {
-                    p.extend_from_slice(&v.to_le_bytes());
+                match d.inflow {
+                    None => p.push(0),
+                    Some(nu) => {
+                        p.push(1);
+                        for v in nu {
+                            p.extend_from_slice(&v.to_le_bytes());
+                        }
+                    }
                 }
-                p.extend_from_slice(&a.age.to_le_bytes());
-                p.extend_from_slice(&m.dynamics().error_estimate().to_le_bytes());
+                p.extend_from_slice(&d.error_estimate.to_le_bytes());
                 p.push(m.is_flight() as u8);
             }
         }
@@ -249,21 +260,39 @@ impl Snapshot {
             1 => {
                 let time = r.f64()?;
                 let trim_inputs = r.inputs()?;
-                let n = r.u32()? as usize;
-                if n > 100_000 {
-                    return Err(format!("FMU state: {n} modal pairs is implausible"));
+                let blades = r.u32()? as usize;
+                if blades > crate::response::MAX_BLADES {
+                    return Err(format!("FMU state: {blades} blades is implausible"));
                 }
-                let mut pairs = Vec::with_capacity(n);
-                for _ in 0..n {
-                    pairs.push((r.f64()?, r.f64()?));
-                }
-                let azimuth = Azimuth {
-                    t: r.f64()?,
-                    sin: r.f64()?,
-                    cos: r.f64()?,
-                    age: r.u32()?,
+                let mut d = DynamicState {
+                    pairs: Vec::with_capacity(blades),
+                    carriers: Vec::with_capacity(blades),
+                    inflow: None,
+                    error_estimate: 0.0,
                 };
-                let error_estimate = r.f64()?;
+                for _ in 0..blades {
+                    let n = r.u32()? as usize;
+                    if n > 100_000 {
+                        return Err(format!("FMU state: {n} modal pairs is implausible"));
+                    }
+                    let mut pairs = Vec::with_capacity(n);
+                    for _ in 0..n {
+                        pairs.push((r.f64()?, r.f64()?));
+                    }
+                    d.pairs.push(pairs);
+                    d.carriers.push(Azimuth {
+                        t: r.f64()?,
+                        sin: r.f64()?,
+                        cos: r.f64()?,
+                        age: r.u32()?,
+                    });
+                }
+                d.inflow = match r.u8()? {
+                    0 => None,
+                    1 => Some([r.f64()?, r.f64()?, r.f64()?]),
+                    _ => return Err("FMU state: bad inflow flag".into()),
+                };
+                d.error_estimate = r.f64()?;
                 let flight = match r.u8()? {
                     0 => false,
                     1 => true,
@@ -275,8 +304,7 @@ impl Snapshot {
                     .map_err(|e| format!("FMU state: rebuilding the model: {e}"))?;
                 m.set_inputs_and_rates(inputs, input_rates)
                     .map_err(|e| format!("FMU state: {e}"))?;
-                m.restore(time, &pairs, azimuth, error_estimate)
-                    .map_err(|e| e.0)?;
+                m.restore(time, &d).map_err(|e| e.0)?;
                 Some(m)
             }
             _ => return Err("FMU state: bad model flag".into()),

@@ -4,7 +4,10 @@
 
 use crate::flight::frames::{Triad, mirror_axial, mirror_polar};
 use crate::flight::{FlightOutputs, FlightResponse, PROBES};
-use crate::response::{Azimuth, LoadInputs, Outputs, Response, ResponseError};
+use crate::response::{
+    Azimuth, BLADE_FIELDS, BladeOutputs, LoadInputs, MAX_BLADES, Outputs, Response, ResponseError,
+    RotorOutputs,
+};
 use nalgebra::Vector3;
 
 /// Which response a model runs.
@@ -234,8 +237,19 @@ fn flatten(o: &Outputs) -> Vec<f64> {
     v.extend(o.alpha);
     v.extend(o.inflow);
     v.push(o.error_estimate);
+    let r = &o.rotor;
+    for b in &r.blade {
+        v.extend(b.to_array());
+    }
+    v.extend([r.thrust, r.ct, r.shaft_torque, r.power]);
+    for a in [r.mbc_flap, r.mbc_lag, r.mbc_twist] {
+        v.extend(a);
+    }
     v
 }
+
+/// Length of [`flatten`]'s array.
+const FLAT: usize = 39 + MAX_BLADES * BLADE_FIELDS + 4 + 12;
 
 fn unflatten(v: &[f64]) -> Outputs {
     let a3 = |k: usize| [v[k], v[k + 1], v[k + 2]];
@@ -264,6 +278,22 @@ fn unflatten(v: &[f64]) -> Outputs {
         alpha: a5(28),
         inflow: a5(33),
         error_estimate: v[38],
+        rotor: {
+            let at = 39 + MAX_BLADES * BLADE_FIELDS;
+            let a4 = |k: usize| [v[k], v[k + 1], v[k + 2], v[k + 3]];
+            RotorOutputs {
+                blade: std::array::from_fn(|k| {
+                    BladeOutputs::from_array(&v[39 + k * BLADE_FIELDS..])
+                }),
+                thrust: v[at],
+                ct: v[at + 1],
+                shaft_torque: v[at + 2],
+                power: v[at + 3],
+                mbc_flap: a4(at + 4),
+                mbc_lag: a4(at + 8),
+                mbc_twist: a4(at + 12),
+            }
+        },
     }
 }
 
@@ -280,7 +310,7 @@ pub fn numerical_derivative(m: &super::Model, order: usize) -> Outputs {
     ys.push(flatten(&c.outputs()));
     for _ in 0..3 {
         if c.step(DELTA).is_err() {
-            return unflatten(&[f64::NAN; 39]);
+            return unflatten(&[f64::NAN; FLAT]);
         }
         ys.push(flatten(&c.outputs()));
     }
@@ -312,6 +342,7 @@ pub fn merge_exact(num: Outputs, exact: Outputs) -> Outputs {
         alpha: num.alpha,
         inflow: num.inflow,
         error_estimate: 0.0,
+        rotor: num.rotor,
         ..exact
     }
 }

@@ -36,7 +36,7 @@ pub enum RootKind {
 pub enum InflowKind {
     /// Glauert's uniform momentum inflow of the gross weight.
     Uniform = 1,
-    /// Pitt–Peters dynamic inflow (the whole rotor's, issue 13): refused on a single blade.
+    /// Pitt–Peters three-state dynamic inflow driven by the rotor's thrust and moments.
     PittPeters = 2,
     /// λ = ν0 + (r/R)(νs sin ψ + νc cos ψ) from the `inflow.nu` inputs.
     External = 3,
@@ -122,7 +122,7 @@ impl Default for FlightParameters {
 }
 
 /// Largest `rotor.blades`.
-pub const MAX_BLADES: i32 = 8;
+pub const MAX_BLADES: i32 = crate::response::MAX_BLADES as i32;
 
 impl FlightParameters {
     /// Range checks, naming the parameter and its value.
@@ -169,14 +169,6 @@ impl FlightParameters {
                 "rotor.blades = {}: must lie in 1..={MAX_BLADES}",
                 self.blades
             )));
-        }
-        if self.inflow == InflowKind::PittPeters {
-            return Err(ModelError(
-                "rotor.inflow = pitt_peters: dynamic inflow needs the whole rotor's thrust and \
-                 moments (issue 13), which a single blade does not have; choose uniform or \
-                 external"
-                    .into(),
-            ));
         }
         if self.model == AeroModel::Paper
             && self.root == RootKind::Hinged
@@ -256,7 +248,8 @@ impl Parameters {
                 polar,
             },
             inflow: match f.inflow {
-                InflowKind::External => InflowModel::External,
+                // Pitt–Peters hands the blades its state as the external (ν0, νs, νc).
+                InflowKind::External | InflowKind::PittPeters => InflowModel::External,
                 _ => InflowModel::Uniform {
                     vh: crate::aero::hover_inflow(self.gross_weight, self.rho, self.disk_area),
                 },

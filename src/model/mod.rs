@@ -10,17 +10,20 @@ pub mod dynamics;
 pub mod flight;
 pub mod input;
 mod parameters;
+mod rotor;
+pub mod states;
 pub mod variables;
 
 pub use dynamics::Dynamics;
 pub use flight::{AeroModel, FlightParameters, InflowKind, RootKind};
 pub use input::{Input, Inputs, N_INPUTS};
 pub use parameters::{Parameters, PitchMode, disk_loading_lift};
+pub use states::{DynamicState, Slot};
 
 use crate::aero;
 use crate::blade::BladeFile;
 pub use crate::response::Outputs;
-use crate::response::{Azimuth, LoadInputs, Response, ResponseError};
+use crate::response::{LoadInputs, Response, ResponseError};
 use crate::section::SectionProperties;
 use crate::structure::closed_form::PaperFrequencies;
 use crate::structure::fem::{FeModel, ModeKind, Modes, StructureError};
@@ -112,19 +115,26 @@ pub struct Model {
     modes: Arc<Modes>,
     /// The blade file of `blade.properties`, read once at initialization.
     blade: Option<Arc<BladeFile>>,
-    dynamics: Dynamics,
-    /// What the paper response needs for the frame outputs.
+    /// The blades' responses (`rotor.blades` = N of them), blade 1 first; blade k at
+    /// ψₖ = ψ + 2π(k−1)/N. They share the finite-element model and the modes.
+    blades: Vec<Dynamics>,
+    /// The Pitt–Peters inflow state, under `rotor.inflow = pitt_peters`.
+    inflow: Option<crate::flight::rotor::DynamicInflow>,
+    /// What the paper response needs for blade 1's frame outputs (blade k's differ by its
+    /// azimuth, [`Model::extras_of`]).
     extras: dynamics::PaperExtras,
     /// The airfoil table of `aero.airfoil_table`, read once at initialization.
     airfoil: Option<Arc<crate::aero::table::AirfoilTable>>,
     /// Rates of every input over the next steps (interpolated inputs).
     input_rates: Inputs,
     time: f64,
-    /// Model Exchange: the declared states of modes past `solver.modes` (FMI 2 fixes the
-    /// count at MAX_MODES pairs). They are decoupled from the blade: what the host sets is
-    /// kept and read back, with d(q)/dt = q̇ and d(q̇)/dt = 0, and no output depends on them.
-    /// Not part of the serialized FMU state (they restart at 0 there).
-    spare: Vec<(f64, f64)>,
+    /// Model Exchange: the values of the declared states no blade uses (modes past
+    /// `solver.modes`, blades past `rotor.blades`, the inflow states without dynamic
+    /// inflow), by state slot; empty while all are 0. FMI 2 fixes the count in the XML
+    /// ([`variables::N_STATES`]). They are decoupled from the rotor: what the host sets is
+    /// kept and read back, with d(q)/dt = q̇, d(q̇)/dt = 0 (0 for an inflow slot), and no
+    /// output depends on them. Not part of the serialized FMU state (they restart at 0).
+    spare: Vec<f64>,
 }
 
 /// Which response [`Model::response_for`] builds.
@@ -170,7 +180,7 @@ impl Model {
 
     /// Whether the forward-flight response is the one in use.
     pub fn is_flight(&self) -> bool {
-        matches!(self.dynamics, Dynamics::Flight(_))
+        matches!(self.blades[0], Dynamics::Flight(_))
     }
 
     fn new_of_kind(
@@ -193,9 +203,10 @@ impl Model {
         }
         let airfoil = params.airfoil_table()?;
         let kind = Kind::of(flight, &airfoil);
-        let dynamics = Self::response_for(&params, &derived, &fe, &modes, &inputs, &u0, kind)?;
+        let blades = Self::blades_for(&params, &derived, &fe, &modes, &inputs, &u0, &kind)?;
         let extras = Self::extras(&params, &fe);
-        Ok(Model {
+        let inflow = Self::inflow_for(&params, flight);
+        let mut model = Model {
             params,
             inputs,
             trim_inputs: inputs,
@@ -203,13 +214,19 @@ impl Model {
             fe: Arc::new(fe),
             modes: Arc::new(modes),
             blade,
-            dynamics,
+            inflow,
+            blades,
             extras,
             airfoil,
             input_rates: Inputs::ZERO,
             time: start_time,
             spare: Vec::new(),
-        })
+        };
+        if model.inflow.is_some() {
+            model.check_response_takes(&inputs, &Inputs::ZERO)?;
+            model.apply_inputs();
+        }
+        Ok(model)
     }
 
     /// The modal response on the kept modes from the displacement `u0` at rest, inputs held:
@@ -221,9 +238,10 @@ impl Model {
         modes: &Modes,
         inputs: &Inputs,
         u0: &nalgebra::DVector<f64>,
-        kind: Kind,
+        kind: &Kind,
     ) -> Result<Dynamics, ResponseError> {
         if let Kind::Flight(polar) = kind {
+            let polar = polar.clone();
             let setup = params.flight_setup(Self::base_pitch_of(params, derived), polar);
             return Ok(Dynamics::Flight(Box::new(
                 crate::flight::FlightResponse::new(
@@ -273,14 +291,22 @@ impl Model {
     /// Set the inputs and rates on the response (the paper's load, or forward flight's
     /// inputs).
     fn apply_inputs(&mut self) {
-        match &mut self.dynamics {
-            Dynamics::Paper(r) => r.set_load(&Self::load_with_rates(
-                &self.params,
-                &self.derived,
-                &self.inputs,
-                &self.input_rates,
-            )),
-            Dynamics::Flight(f) => f.set_inputs(self.inputs, self.input_rates),
+        let (mut inputs, mut rates) = (self.inputs, self.input_rates);
+        if let Some(d) = &self.inflow {
+            // The inflow is the rotor's state, held over a stage (not an input's rate).
+            inputs = crate::flight::rotor::with_inflow(inputs, d.nu);
+            rates = crate::flight::rotor::with_inflow(rates, [0.0; 3]);
+        }
+        for (k, b) in self.blades.iter_mut().enumerate() {
+            match b {
+                Dynamics::Paper(r) => {
+                    let mut load =
+                        Self::load_with_rates(&self.params, &self.derived, &inputs, &rates);
+                    load.azimuth += rotor::azimuth_offset(k, self.params.flight.blades);
+                    r.set_load(&load)
+                }
+                Dynamics::Flight(f) => f.set_inputs(inputs, rates),
+            }
         }
     }
 
@@ -389,103 +415,6 @@ impl Model {
         self.time
     }
 
-    /// Restore the dynamic state: time and modal coordinates/velocities (as from
-    /// [`Response::state`]). The parameters and inputs must be the ones the state was taken
-    /// with; the count of modal pairs must match `solver.modes`.
-    pub fn restore(
-        &mut self,
-        time: f64,
-        state: &[(f64, f64)],
-        azimuth: Azimuth,
-        error_estimate: f64,
-    ) -> Result<(), ModelError> {
-        if !(error_estimate.is_finite() && error_estimate >= 0.0) {
-            return Err(ModelError(format!(
-                "FMU state: error estimate {error_estimate} is not a valid estimate"
-            )));
-        }
-        self.dynamics.set_error_estimate(error_estimate);
-        if state.len() != self.dynamics.n_modes() {
-            return Err(ModelError(format!(
-                "FMU state has {} modal coordinates, the model {}",
-                state.len(),
-                self.dynamics.n_modes()
-            )));
-        }
-        if !time.is_finite() || state.iter().any(|(q, v)| !q.is_finite() || !v.is_finite()) {
-            return Err(ModelError("FMU state holds a non-finite value".into()));
-        }
-        self.dynamics
-            .set_azimuth_carrier(azimuth)
-            .map_err(|e| ModelError(e.0))?;
-        self.time = time;
-        self.dynamics.set_state(state.iter().copied());
-        Ok(())
-    }
-
-    /// Model Exchange: set the time (the modal state is kept).
-    pub fn set_time(&mut self, time: f64) {
-        self.time = time;
-    }
-
-    /// Model Exchange: the modal state (qᵢ, q̇ᵢ) of mode `i`; past `solver.modes`, the
-    /// decoupled spare state (0 until set).
-    pub fn modal_state(&self, i: usize) -> (f64, f64) {
-        let n = self.dynamics.n_modes();
-        match self.dynamics.state().get(i).copied() {
-            Some(s) => s,
-            None => self.spare.get(i - n).copied().unwrap_or((0.0, 0.0)),
-        }
-    }
-
-    /// Model Exchange: set mode `i`'s state (past `solver.modes`, the spare state).
-    pub fn set_modal_state(&mut self, i: usize, q: f64, v: f64) {
-        let n = self.dynamics.n_modes();
-        if i < n {
-            let mut all = self.dynamics.state();
-            all[i] = (q, v);
-            self.dynamics.set_state(all);
-        } else if i < variables::MAX_MODES {
-            self.spare.resize(variables::MAX_MODES - n, (0.0, 0.0));
-            self.spare[i - n] = (q, v);
-        }
-    }
-
-    /// Model Exchange: set every state from coordinates `q` and velocities `v` (the kept
-    /// modes', then the spare ones).
-    pub fn set_modal_states(&mut self, q: &[f64], v: &[f64]) {
-        let n = self.dynamics.n_modes();
-        self.dynamics
-            .set_state(q.iter().copied().zip(v.iter().copied()));
-        self.spare = q.iter().zip(v).skip(n).map(|(a, b)| (*a, *b)).collect();
-    }
-
-    /// Model Exchange: the time derivatives of every state slot, (q̇ᵢ) into `dq` and (q̈ᵢ)
-    /// into `dv` (past `solver.modes` the spare q̇ and 0), from one evaluation of the forcing.
-    pub fn modal_derivatives(&self, dq: &mut [f64], dv: &mut [f64]) {
-        dq.iter_mut().for_each(|v| *v = 0.0);
-        dv.iter_mut().for_each(|v| *v = 0.0);
-        let spare = self.spare.iter().copied();
-        for (d, (_, v)) in dq
-            .iter_mut()
-            .zip(self.dynamics.state().into_iter().chain(spare))
-        {
-            *d = v;
-        }
-        let n = self.dynamics.n_modes().min(dv.len());
-        self.dynamics.accelerations(self.time, &mut dv[..n]);
-    }
-
-    /// Model Exchange: q̈ᵢ of mode `i` at the current state, inputs held (zero past
-    /// `solver.modes`; q̇ᵢ is [`Model::modal_state`]'s second).
-    pub fn modal_acceleration(&self, i: usize) -> f64 {
-        if i < self.dynamics.n_modes() {
-            self.dynamics.acceleration(self.time, i)
-        } else {
-            0.0
-        }
-    }
-
     /// Set the inputs (held over the next step); clears the input rates.
     pub fn set_inputs(&mut self, inputs: Inputs) -> Result<(), ModelError> {
         self.set_inputs_and_rates(inputs, Inputs::ZERO)
@@ -519,7 +448,19 @@ impl Model {
     /// The paper response refuses forward-flight inputs and rates (it was chosen at
     /// initialization, docs/model.md §8); forward flight checks the advance ratio.
     fn check_response_takes(&self, inputs: &Inputs, rates: &Inputs) -> Result<(), ModelError> {
-        match &self.dynamics {
+        if self.inflow.is_some()
+            && let Some(i) = [Input::Nu0, Input::NuSin, Input::NuCos]
+                .into_iter()
+                .find(|&i| inputs[i] != 0.0 || rates[i] != 0.0)
+        {
+            return Err(ModelError(format!(
+                "{} = {}: rotor.inflow = pitt_peters computes the inflow; the inflow.nu \
+                 inputs are for rotor.inflow = external",
+                i.info().name,
+                inputs[i]
+            )));
+        }
+        match &self.blades[0] {
             Dynamics::Paper(_) => {
                 let moving = Input::ALL
                     .into_iter()
@@ -580,12 +521,8 @@ impl Model {
                 match *k {
                     Known::Input(k) => inputs[k] += eps * s,
                     Known::State(i) => {
-                        let (q, v) = m.modal_state(i % variables::MAX_MODES);
-                        if i < variables::MAX_MODES {
-                            m.set_modal_state(i, q + eps * s, v);
-                        } else {
-                            m.set_modal_state(i - variables::MAX_MODES, q, v + eps * s);
-                        }
+                        let x = m.state_value(i);
+                        m.set_state_value(i, x + eps * s);
                     }
                 }
                 touched_inputs |= matches!(k, Known::Input(_));
@@ -620,25 +557,30 @@ impl Model {
         // Carry the physical displacement and velocity of the kept modes over by projection
         // on the new modes (q_new = Φ_newᵀ M Φ_old q_old); what the new truncated modes cannot
         // represent is lost, and the quasi-static residual is recomputed for the new Ω.
-        let n_old = self.dynamics.n_modes();
-        let phi_old = self.modes.shapes.columns(0, n_old);
-        let (q, v): (Vec<f64>, Vec<f64>) = self.dynamics.state().into_iter().unzip();
-        let u = phi_old * nalgebra::DVector::from_vec(q);
-        let ud = phi_old * nalgebra::DVector::from_vec(v);
         // The response is rebuilt of the same kind; it projects the displacement
-        // (qᵢ = φᵢᵀ M u); the velocity likewise.
-        let flight = matches!(self.dynamics, Dynamics::Flight(_));
-        let kind = Kind::of(flight, &self.airfoil);
-        let dynamics = Self::response_for(&params, &derived, &fe, &modes, &self.inputs, &u, kind)?;
+        // (qᵢ = φᵢᵀ M u); the velocity likewise. Blade by blade, each at its azimuth.
+        let kind = Kind::of(self.is_flight(), &self.airfoil);
+        let mut blades = Vec::with_capacity(self.blades.len());
+        for (k, old) in self.blades.iter().enumerate() {
+            let n_old = old.n_modes();
+            let phi_old = self.modes.shapes.columns(0, n_old);
+            let (q, v): (Vec<f64>, Vec<f64>) = old.state().into_iter().unzip();
+            let u = phi_old * nalgebra::DVector::from_vec(q);
+            let ud = phi_old * nalgebra::DVector::from_vec(v);
+            let mut p = params.clone();
+            p.azimuth += rotor::azimuth_offset(k, params.flight.blades);
+            let mut d = Self::response_for(&p, &derived, &fe, &modes, &self.inputs, &u, &kind)?;
+            let phi_new = modes.shapes.columns(0, d.n_modes());
+            let v_new = phi_new.transpose() * (&fe.mass * &ud);
+            let q_new: Vec<f64> = d.state().into_iter().map(|(q, _)| q).collect();
+            d.set_state(q_new.into_iter().zip(v_new.iter().copied()));
+            blades.push(d);
+        }
         let extras = Self::extras(&params, &fe);
-        let old = std::mem::replace(&mut self.dynamics, dynamics);
-        let n_new = self.dynamics.n_modes();
-        let phi_new = modes.shapes.columns(0, n_new);
-        let v_new = phi_new.transpose() * (&fe.mass * &ud);
-        let q_new: Vec<f64> = self.dynamics.state().into_iter().map(|(q, _)| q).collect();
-        self.dynamics
-            .set_state(q_new.into_iter().zip(v_new.iter().copied()));
-        drop(old);
+        self.blades = blades;
+        if let Some(d) = &mut self.inflow {
+            d.reset_stepper();
+        }
         self.derived = derived;
         self.fe = Arc::new(fe);
         self.modes = Arc::new(modes);
@@ -655,14 +597,14 @@ impl Model {
         Self::base_pitch_of(&self.params, &self.derived)
     }
 
-    /// The time-domain response in use.
+    /// Blade 1's time-domain response.
     pub fn dynamics(&self) -> &Dynamics {
-        &self.dynamics
+        &self.blades[0]
     }
 
-    /// The paper's exact hover response, when that is the one in use.
+    /// Blade 1's exact hover response, when the paper's model is the one in use.
     pub fn paper_response(&self) -> Option<&Response> {
-        match &self.dynamics {
+        match &self.blades[0] {
             Dynamics::Paper(r) => Some(r),
             Dynamics::Flight(_) => None,
         }
@@ -679,9 +621,12 @@ impl Model {
             // has moved.
             next = self.inputs.advanced(&self.input_rates, dt);
             validate_inputs(&next)
-                .and_then(|()| match self.dynamics {
-                    Dynamics::Flight(_) => flight::check_advance_ratio(&self.params, &next),
-                    Dynamics::Paper(_) => Ok(()),
+                .and_then(|()| {
+                    if self.is_flight() {
+                        flight::check_advance_ratio(&self.params, &next)
+                    } else {
+                        Ok(())
+                    }
                 })
                 .map_err(|e| {
                     ModelError(format!(
@@ -691,7 +636,7 @@ impl Model {
                     ))
                 })?;
         }
-        self.dynamics.step(self.time, dt)?;
+        self.step_blades(dt)?;
         self.time += dt;
         if moving {
             // The inputs stand at their values at the end of the step, and so does the load.
@@ -720,24 +665,8 @@ impl Model {
             _ => 0.0,
         };
         let t = self.time;
-        let mut out = match (&self.dynamics, order) {
-            (Dynamics::Paper(r), 0) => {
-                let mut o = r.output_derivatives(t, 0);
-                let a = r.azimuth_carrier();
-                let sc = (a.t == t).then_some((a.sin, a.cos));
-                dynamics::complete_paper(&mut o, &self.extras, r.load_inputs(), t, sc);
-                o
-            }
-            (Dynamics::Flight(f), 0) => {
-                let mut o = dynamics::complete_flight(
-                    &f.outputs(t),
-                    self.params.omega * t + self.params.azimuth,
-                    self.extras.root_offset,
-                    self.params.flight.clockwise,
-                );
-                o.error_estimate = f.error_estimate();
-                o
-            }
+        let mut out = match (&self.blades[0], order) {
+            (_, 0) => self.rotor_outputs(),
             (Dynamics::Paper(r), _) => {
                 let exact = r.output_derivatives(t, order);
                 let num = dynamics::numerical_derivative(self, order);

@@ -13,6 +13,7 @@ use std::sync::OnceLock;
 
 mod flight;
 mod paper;
+mod rotor;
 
 /// Largest `solver.modes`; `modes.frequency[1..MAX_MODES]` are declared.
 pub const MAX_MODES: usize = 40;
@@ -447,9 +448,10 @@ fn build() -> Vec<Variable> {
     t.rows
 }
 
-/// Model Exchange continuous states: q₁…q_M then q̇₁…q̇_M, M = [`MAX_MODES`] (past
-/// `solver.modes`, spare states decoupled from the blade: see `Model::set_modal_states`).
-pub const N_STATES: usize = 2 * MAX_MODES;
+/// Model Exchange continuous states: per blade q₁…q_M then q̇₁…q̇_M, M = [`MAX_MODES`],
+/// for [`crate::model::flight::MAX_BLADES`] blades, then the three inflow states (slots
+/// not in use are spare states decoupled from the rotor: `Model::set_states`).
+pub const N_STATES: usize = crate::model::flight::MAX_BLADES as usize * 2 * MAX_MODES + 3;
 
 fn states(t: &mut Table) {
     let first = t.rows.len() as u32 + 1;
@@ -465,7 +467,7 @@ fn states(t: &mut Table) {
                  a spare state: kept as set, no output depends on it)",
                 i + 1
             ),
-            Access::Local(|m, i| m.modal_state(i).0, i),
+            Access::Local(|m, i| m.state_value(i), i),
         );
     }
     for i in 0..MAX_MODES {
@@ -475,7 +477,7 @@ fn states(t: &mut Table) {
             Variability::Continuous,
             "",
             format!("modal velocity of mode {} (sqrt(kg).m/s)", i + 1),
-            Access::Local(|m, i| m.modal_state(i).1, i),
+            Access::Local(|m, i| m.state_value(i), MAX_MODES + i),
         );
     }
     for i in 0..MAX_MODES {
@@ -485,7 +487,7 @@ fn states(t: &mut Table) {
             Variability::Continuous,
             "",
             format!("time derivative of modes.q[{}] (sqrt(kg).m/s)", i + 1),
-            Access::Local(|m, i| m.modal_state(i).1, i),
+            Access::Local(|m, i| m.state_derivative(i), i),
         )
         .derivative_of = Some(first + i as u32);
     }
@@ -496,7 +498,7 @@ fn states(t: &mut Table) {
             Variability::Continuous,
             "",
             format!("time derivative of modes.q_dot[{}] (sqrt(kg).m/s2)", i + 1),
-            Access::Local(|m, i| m.modal_acceleration(i), i),
+            Access::Local(|m, i| m.state_derivative(i), MAX_MODES + i),
         )
         .derivative_of = Some(first + (MAX_MODES + i) as u32);
     }
@@ -590,6 +592,7 @@ pub fn variables() -> &'static [Variable] {
         states(&mut t);
         blade_variables(&mut t);
         flight::variables(&mut t);
+        rotor::variables(&mut t);
         Box::leak(t.rows.into_boxed_slice())
     })
 }
@@ -645,6 +648,7 @@ pub fn unit_exponents(unit: &str) -> Option<[i32; 4]> {
         "rad/s2" => [0, 0, -2, 1],
         "N.m/rad" => [1, 2, -2, -1],
         "N.m.s/rad" => [1, 2, -1, -1],
+        "W" => [1, 2, -3, 0],
         _ => return None,
     })
 }

@@ -197,6 +197,97 @@ pub struct Outputs {
     pub inflow: [f64; 5],
     /// The forward-flight step's local error estimate, relative (0 for exact stepping).
     pub error_estimate: f64,
+    /// The rotor's outputs (`rotor.blades` blades; the hub loads above are their sum).
+    pub rotor: RotorOutputs,
+}
+
+/// Most blades of a rotor (`rotor.blades`).
+pub const MAX_BLADES: usize = 8;
+
+/// One blade's outputs within a rotor (`blade[k].*`): the model's fields of the same names.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct BladeOutputs {
+    pub tip_w: f64,
+    pub tip_theta: f64,
+    pub tip_v: f64,
+    pub flap_angle: f64,
+    pub lag_angle: f64,
+    pub root_shear: f64,
+    pub root_flap_moment: f64,
+    pub root_torque: f64,
+    pub root_lag_moment: f64,
+    pub aero_lift: f64,
+}
+
+/// Fields of [`BladeOutputs`].
+pub const BLADE_FIELDS: usize = 10;
+
+impl BladeOutputs {
+    /// Blade `o`'s fields.
+    pub fn of(o: &Outputs) -> BladeOutputs {
+        BladeOutputs {
+            tip_w: o.tip_w,
+            tip_theta: o.tip_theta,
+            tip_v: o.tip_v,
+            flap_angle: o.flap_angle,
+            lag_angle: o.lag_angle,
+            root_shear: o.root_shear,
+            root_flap_moment: o.root_flap_moment,
+            root_torque: o.root_torque,
+            root_lag_moment: o.root_lag_moment,
+            aero_lift: o.aero_lift,
+        }
+    }
+
+    /// As an array, in field order.
+    pub fn to_array(&self) -> [f64; BLADE_FIELDS] {
+        [
+            self.tip_w,
+            self.tip_theta,
+            self.tip_v,
+            self.flap_angle,
+            self.lag_angle,
+            self.root_shear,
+            self.root_flap_moment,
+            self.root_torque,
+            self.root_lag_moment,
+            self.aero_lift,
+        ]
+    }
+
+    /// From an array in field order.
+    pub fn from_array(a: &[f64]) -> BladeOutputs {
+        BladeOutputs {
+            tip_w: a[0],
+            tip_theta: a[1],
+            tip_v: a[2],
+            flap_angle: a[3],
+            lag_angle: a[4],
+            root_shear: a[5],
+            root_flap_moment: a[6],
+            root_torque: a[7],
+            root_lag_moment: a[8],
+            aero_lift: a[9],
+        }
+    }
+}
+
+/// The rotor's outputs: per blade (0 past `rotor.blades`), the shaft's loads, the multiblade
+/// coordinates of the tip motion ([`crate::flight::multiblade`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RotorOutputs {
+    pub blade: [BladeOutputs; MAX_BLADES],
+    /// Thrust along the shaft (Σ root shear), N; C_T = T/(ρπR²(ΩR)²).
+    pub thrust: f64,
+    pub ct: f64,
+    /// Torque the shaft delivers to hold Ω, N m, positive in the sense of rotation; power
+    /// QΩ, W.
+    pub shaft_torque: f64,
+    pub power: f64,
+    /// (collective, cosine, sine, differential) of tip.w, m; tip.v, m; tip.theta, rad.
+    pub mbc_flap: [f64; 4],
+    pub mbc_lag: [f64; 4],
+    pub mbc_twist: [f64; 4],
 }
 
 type Mat7 = SMatrix<f64, 7, 7>;

@@ -477,27 +477,34 @@ def test_values_beyond_declared_ranges_are_refused(lib):
 
 @isolated
 def _states_past_solver_modes(lib):
-    """FMI 2 fixes the state count in the XML; the pairs past solver.modes are spare states:
-    kept as set and read back (d q/dt = q_dot, d q_dot/dt = 0), and no output depends on
-    them (a finite-difference Jacobian perturbs every state)."""
+    """FMI 2 fixes the state count in the XML; the slots the rotor does not use are spare
+    states: modes past solver.modes, blades past rotor.blades, the inflow without dynamic
+    inflow. Kept as set and read back (d q/dt = q_dot, d q_dot/dt = 0, inflow 0), and no
+    output depends on them (a finite-difference Jacobian perturbs every state)."""
     with Instance(lib, kind=ME) as inst:
         modes = int(lib.vars["solver.modes"].start)
         n = lib.n_states
-        half = n // 2
-        assert 2 * modes < n  # the default keeps fewer modes than declared
+        m = len([v for v in lib.vars if v.startswith("modes.q[")])  # modes per blade
+        per = 2 * m
+        assert 2 * modes < per and n == 8 * per + 3
         inst.initialize()
         assert lib.fmi2EnterContinuousTimeMode(inst.c) == OK
         s, x = inst.states()
-        assert s == OK and all(v == 0.0 for i, v in enumerate(x) if i % half >= modes)
+        assert s == OK and all(v == 0.0 for i, v in enumerate(x)
+                               if i >= per or i % m >= modes)
         outputs = get_reals(inst, AFTER)
         y = list(x)
-        y[modes], y[half + modes], y[n - 1] = 0.5, -0.25, 2.0
+        # Blade 1's spare mode, blade 2 (spare: rotor.blades = 1), the inflow (uniform).
+        y[modes], y[m + modes] = 0.5, -0.25
+        y[per + 3], y[per + m + 3] = 0.75, 2.0
+        y[n - 1] = 3.0
         assert lib.fmi2SetContinuousStates(inst.c, (c_double * n)(*y), n) == OK
         assert inst.states()[1] == y  # read back, not ignored
         s, dx = inst.derivatives()
-        assert dx[modes] == -0.25 and dx[half - 1] == 2.0  # d q/dt = q_dot
-        assert dx[half + modes] == 0.0 and dx[n - 1] == 0.0  # d q_dot/dt = 0
-        assert get_reals(inst, AFTER) == outputs  # decoupled from the blade
+        assert dx[modes] == -0.25 and dx[per + 3] == 2.0  # d q/dt = q_dot
+        assert dx[m + modes] == 0.0 and dx[per + m + 3] == 0.0  # d q_dot/dt = 0
+        assert dx[n - 1] == 0.0
+        assert get_reals(inst, AFTER) == outputs  # decoupled from the rotor
 
 
 def test_states_past_solver_modes_are_kept_and_decoupled(lib):

@@ -29,11 +29,12 @@ def contract_rows():
 
 
 def expand(name):
-    m = re.fullmatch(r"(.+)\[1\.\.(\d+|N)\]", name)
+    """`a[1..n]` and `blade[1..n].b` (any one range in the name, the rest expanded in turn)."""
+    m = re.fullmatch(r"(.+?)\[1\.\.(\d+|N)\](.*)", name)
     if not m:
         return [name]
     n = 1 if m.group(2) == "N" else int(m.group(2))
-    return [f"{m.group(1)}[{i}]" for i in range(1, n + 1)]
+    return [x for i in range(1, n + 1) for x in expand(f"{m.group(1)}[{i}]{m.group(3)}")]
 
 
 @pytest.fixture(scope="module")

@@ -182,13 +182,16 @@ def test_wrong_guid_is_refused(fmu_path):
 
 
 def test_model_exchange_agrees_with_co_simulation(fmu_path):
-    """Same FMU, both interfaces: CVode on the modal equations against the exact stepping."""
+    """Same FMU, both interfaces: CVode on the modal equations against the exact stepping.
+    rtol 1e-9: CVode's WRMS error norm averages over all 643 declared states, of which the
+    default blade uses 20 (docs/model.md section 9), so the tolerance is tighter than the
+    one-blade unit's 1e-8 was."""
     out = ["tip.w", "tip.theta", "root.shear", "root.flap_moment"]
     cs = fmpy.simulate_fmu(fmu_path, output=out, output_interval=1e-3)
     me = fmpy.simulate_fmu(fmu_path, fmi_type="ModelExchange", output=out, output_interval=1e-3,
-                           relative_tolerance=1e-8)
+                           relative_tolerance=1e-9)
     assert len(cs) == len(me)
     for n in out:
         scale = float(abs(cs[n]).max())
-        # CVode at rtol 1e-8 over 2 s of oscillation up to ~200 Hz: 1e-3 of the peak.
+        # CVode over 2 s of oscillation up to ~200 Hz: 1e-3 of the peak.
         assert float(abs(cs[n] - me[n]).max()) < 1e-3 * scale, n

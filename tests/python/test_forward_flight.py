@@ -294,12 +294,13 @@ def test_hostile_forward_flight_inputs_are_refused_by_name(lib, tmp_path):
         m = inst.log.mark()
         _error(inst, m, inst.exit_init(), "initialization failed", "hub.velocity", "mu = 1.37")
         inst.usable()
-    with Instance(lib) as inst:
+    with Instance(lib) as inst:  # Pitt-Peters computes the inflow the inputs would give
         inst.set_integer("rotor.inflow", 2)
+        inst.set_real("inflow.nu[1]", 0.05)
         inst.setup()
         inst.enter_init()
         m = inst.log.mark()
-        _error(inst, m, inst.exit_init(), "rotor.inflow = pitt_peters", "issue 13")
+        _error(inst, m, inst.exit_init(), "inflow.nu[1] = 0.05", "pitt_peters computes")
         inst.usable()
     bad = tmp_path / "bad.csv"
     bad.write_text("alpha_deg, cl, cd, cm\n0, 0, 0.01, 0\n5, 0.5, 0.01, 0\n4, 0.4, 0.01, 0\n")

@@ -1,4 +1,5 @@
-"""examples/four_blade_rotor.py on 0.2 s, checked against facts it does not compute itself.
+"""examples/four_blade_rotor.py (one rotor.blades = 4 instance) on 0.2 s, checked against
+facts it does not compute itself.
 
 With the inputs held, the FMU's blade is linear with constant coefficients and undamped by
 default, so each root shear is exactly a sum of a constant, the forced harmonics of the gust
@@ -63,8 +64,8 @@ def harmonic_fit(t, x, omega, frequencies):
 
 
 def test_each_blade_is_the_single_blade_fmu_at_its_azimuth(example, fmu_path):
-    """Four instances in one process do not disturb each other: every column is what a
-    lone simulate_fmu of that blade gives."""
+    """Every blade of the one rotor.blades = 4 instance is what a lone single-blade
+    simulate_fmu at rotor.azimuth = k pi/2 gives."""
     rotor, _ = example
     for k in range(4):
         r = fmpy.simulate_fmu(fmu_path, stop_time=STOP, output_interval=1e-3,

@@ -25,8 +25,11 @@ def make(fmus):
 
 
 def vr_states(vr):
-    """The continuous states (modes.q[i], modes.q_dot[i])."""
-    return [n for n in vr if n.startswith(("modes.q[", "modes.q_dot["))]
+    """The continuous states in their order: every blade's modes.q[i], modes.q_dot[i], then
+    inflow.state[1..3] (docs/model.md section 9)."""
+    names = [n for n in vr if n.startswith(("modes.q[", "modes.q_dot[", "inflow.state["))
+             or (n.startswith("blade[") and ".modes.q" in n)]
+    return sorted(names, key=lambda n: vr[n])
 
 
 def outs(fmu, vr):

@@ -44,12 +44,13 @@ impl Instance {
         }
     }
 
-    /// fmi2SetContinuousStates: x = (q₁…q_M, q̇₁…q̇_M), M = MAX_MODES. FMI 2 fixes the
-    /// state count in the XML, so M pairs are declared whatever `solver.modes` is; the pairs
-    /// past `solver.modes` are spare states, decoupled from the blade: a set is kept and read
-    /// back, with d(q)/dt = q̇ and d(q̇)/dt = 0 (so an integrator's finite-difference
-    /// Jacobian, which perturbs every state, sees a consistent system), and no output
-    /// depends on them ([`Model::set_modal_states`]).
+    /// fmi2SetContinuousStates: x = per blade (q₁…q_M, q̇₁…q̇_M), M = MAX_MODES, for
+    /// MAX_BLADES blades, then the three inflow states (`model::states`). FMI 2 fixes the
+    /// state count in the XML, so all are declared whatever `solver.modes` and
+    /// `rotor.blades` are; the slots not in use are spare states, decoupled from the rotor:
+    /// a set is kept and read back, with d(q)/dt = q̇ and d(q̇)/dt = 0 (so an integrator's
+    /// finite-difference Jacobian, which perturbs every state, sees a consistent system),
+    /// and no output depends on them ([`Model::set_states`]).
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
         const F: &str = "fmi2SetContinuousStates";
         if x.len() != variables::N_STATES {
@@ -68,8 +69,7 @@ impl Instance {
         }
         match self.me_model(F, CONTINUOUS) {
             Ok(m) => {
-                let half = variables::N_STATES / 2;
-                m.set_modal_states(&x[..half], &x[half..]);
+                m.set_states(x);
                 self.outputs_changed();
                 Status::Ok
             }
@@ -108,12 +108,11 @@ impl Instance {
         }
         match self.me_model(function, mask) {
             Ok(m) => {
-                let (q, v) = out.split_at_mut(variables::N_STATES / 2);
                 if derivative {
-                    m.modal_derivatives(q, v);
+                    m.state_derivatives(out);
                 } else {
-                    for i in 0..variables::MAX_MODES {
-                        (q[i], v[i]) = m.modal_state(i);
+                    for (i, x) in out.iter_mut().enumerate() {
+                        *x = m.state_value(i);
                     }
                 }
                 if let Some(bad) = out.iter().position(|x| !x.is_finite()) {

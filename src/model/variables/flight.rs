@@ -48,7 +48,7 @@ pub static INFLOW: EnumType = EnumType {
         ),
         (
             "pitt_peters",
-            "Pitt-Peters dynamic inflow: the whole rotor's (issue 13); refused on one blade",
+            "Pitt-Peters three-state dynamic inflow driven by the rotor's own thrust and moments (inflow.state[1..3])",
         ),
         (
             "external",
@@ -188,7 +188,7 @@ pub(super) fn variables(t: &mut Table) {
         C::Parameter,
         V::Fixed,
         "",
-        "number of blades of the rotor (Prandtl's tip loss)",
+        "number of blades N of the rotor, all in this one unit: identical blades at psi_k = psi + 2 pi (k-1)/N sharing the structure and modes, each with its own state and blade[k].* outputs, their loads summed at the hub (also the blade count of Prandtl's tip loss)",
         Access::Integer(
             |p| p.flight.blades,
             |p, v| {

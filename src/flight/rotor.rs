@@ -1,0 +1,212 @@
+//! N identical blades on one hub with Pitt–Peters inflow ([`super::pitt_peters`]): the
+//! blades' modal states and the three inflow states integrated as one system (ours), so that
+//! each blade sees the inflow the whole rotor's thrust and moments drive, at every stage.
+//!
+//! Each blade is a [`FlightResponse`] set up with external inflow; the rotor hands every
+//! blade the inflow state as its (ν0, νs, νc) inputs. The stepping is the blades' own —
+//! Lawson's RK4 with the oscillators propagated exactly, here with the inflow states as
+//! plain RK4 components ([`Lawson4::with_plain`]) — with one sub-step count for the rotor,
+//! chosen as a blade's is (azimuth bound, then halved until step doubling meets the
+//! tolerance). Without dynamic inflow the blades do not interact and the model steps each on
+//! its own, exactly as a single-blade unit at the same azimuth would.
+
+use super::FlightResponse;
+use super::pitt_peters::{Condition, rate};
+use super::response::Integrals;
+use crate::model::{Input, Inputs};
+use crate::numeric::lawson::Lawson4;
+use crate::response::ResponseError;
+use std::f64::consts::PI;
+
+/// The inflow state and its stepper.
+#[derive(Debug, Clone)]
+pub struct DynamicInflow {
+    /// (ν0, νs, νc).
+    pub nu: [f64; 3],
+    stepper: Option<Lawson4>,
+    /// The last step's error estimate (relative, step doubling).
+    pub last_error: f64,
+}
+
+/// Largest azimuth of one sub-step and the most sub-steps, as for one blade.
+const MAX_AZIMUTH_STEP: f64 = 5.0 * PI / 180.0;
+const MAX_SUBSTEPS: usize = 1 << 14;
+
+/// `inputs` with the inflow inputs replaced by the state `nu`.
+pub fn with_inflow(mut inputs: Inputs, nu: [f64; 3]) -> Inputs {
+    inputs[Input::Nu0] = nu[0];
+    inputs[Input::NuSin] = nu[1];
+    inputs[Input::NuCos] = nu[2];
+    inputs
+}
+
+/// The flight condition of the inflow equations at `inputs` (μ and the climb ratio over ΩR;
+/// the hub velocity in the hub frame, z down, so the climb is −V_z).
+pub fn condition(inputs: &Inputs, omega_r: f64) -> Condition {
+    let [vx, vy, vz] = inputs.vec3(Input::HubVelocityX);
+    if omega_r == 0.0 {
+        return Condition {
+            mu: 0.0,
+            climb: 0.0,
+        };
+    }
+    Condition {
+        mu: (vx * vx + vy * vy).sqrt() / omega_r,
+        climb: -vz / omega_r,
+    }
+}
+
+/// (C_T, C_s, C_c) of the blades' aerodynamic loads, blade k's span integrals `ints[k]` at
+/// azimuth `psi[k]` (the module documentation of [`super::pitt_peters`]).
+pub(crate) fn loading(
+    ints: &[Integrals],
+    psi: &[f64],
+    rho: f64,
+    omega: f64,
+    radius: f64,
+) -> [f64; 3] {
+    let q = rho * PI * radius * radius * (omega * radius) * (omega * radius);
+    if q == 0.0 {
+        return [0.0; 3];
+    }
+    let mut c = [0.0; 3];
+    for (i, &p) in ints.iter().zip(psi) {
+        let (s, co) = p.sin_cos();
+        c[0] += i.lift;
+        c[1] += s * i.lift_moment;
+        c[2] += co * i.lift_moment;
+    }
+    [c[0] / q, c[1] / (q * radius), c[2] / (q * radius)]
+}
+
+impl DynamicInflow {
+    /// From rest (ν = 0) or a given state.
+    pub fn new(nu: [f64; 3]) -> DynamicInflow {
+        DynamicInflow {
+            nu,
+            stepper: None,
+            last_error: 0.0,
+        }
+    }
+
+    /// Forget the cached stepper (the blades' frequencies changed).
+    pub fn reset_stepper(&mut self) {
+        self.stepper = None;
+    }
+
+    /// dν/dt (1/s) and the modal forces of every blade at (t, ys, nu), the inputs `inputs`;
+    /// `f` holds each blade's n forces in turn, then the three inflow rates.
+    fn derivative(
+        blades: &[&FlightResponse],
+        t: f64,
+        y: &[f64],
+        inputs: &Inputs,
+        f: &mut [f64],
+        ints: &mut [Integrals],
+        psi: &mut [f64],
+    ) {
+        let n = blades[0].n_modes();
+        let m = 2 * n;
+        let nb = blades.len();
+        let nu = [y[nb * m], y[nb * m + 1], y[nb * m + 2]];
+        let at = with_inflow(*inputs, nu);
+        for (k, b) in blades.iter().enumerate() {
+            b.forces(
+                t,
+                &y[k * m..(k + 1) * m],
+                &at,
+                &mut f[k * n..(k + 1) * n],
+                Some((&mut ints[k], None)),
+            );
+            psi[k] = b.azimuth(t);
+        }
+        let b = &blades[0];
+        let (omega, radius) = (b.setup().omega, b.radius());
+        let c = loading(ints, psi, b.setup().strip.rho, omega, radius);
+        let d = rate(nu, c, condition(&at, omega * radius));
+        for j in 0..3 {
+            f[nb * n + j] = omega * d[j];
+        }
+    }
+
+    /// Modal forces of every blade and dν/dt at the blades' current state.
+    pub fn rates_now(&self, blades: &[&FlightResponse], t: f64, f: &mut [f64]) {
+        let y = Self::gather(blades, self.nu);
+        let (inputs, _) = blades[0].inputs_and_rates();
+        let mut ints = vec![Integrals::default(); blades.len()];
+        let mut psi = vec![0.0; blades.len()];
+        Self::derivative(blades, t, &y, &inputs, f, &mut ints, &mut psi);
+    }
+
+    fn gather(blades: &[&FlightResponse], nu: [f64; 3]) -> Vec<f64> {
+        let mut y: Vec<f64> = blades.iter().flat_map(|b| b.y().iter().copied()).collect();
+        y.extend(nu);
+        y
+    }
+
+    /// Advance the blades and the inflow from t by h together. On error nothing has moved.
+    pub fn step(
+        &mut self,
+        blades_mut: &mut [&mut FlightResponse],
+        t: f64,
+        h: f64,
+    ) -> Result<(), ResponseError> {
+        let blades: Vec<&FlightResponse> = blades_mut.iter().map(|b| &**b).collect();
+        let b0 = blades[0];
+        let setup = b0.setup();
+        let omega = setup.omega;
+        let first = ((h * omega.abs()) / MAX_AZIMUTH_STEP).ceil().max(1.0);
+        if first > MAX_SUBSTEPS as f64 {
+            return Err(ResponseError(format!(
+                "the rotor step of {h} s sweeps {:.0} revolutions: more than {MAX_SUBSTEPS} \
+                 sub-steps of at most 5 degrees; take shorter communication steps",
+                h * omega.abs() / std::f64::consts::TAU
+            )));
+        }
+        let tolerance = setup.tolerance;
+        let (inputs, rates) = b0.inputs_and_rates();
+        let mut stepper = self.stepper.take().unwrap_or_else(|| {
+            let w: Vec<f64> = blades
+                .iter()
+                .flat_map(|b| b.frequencies().iter().copied())
+                .collect();
+            Lawson4::with_plain(w, setup.damping_ratio, 3)
+        });
+        let nb = blades.len();
+        let mut ints = vec![Integrals::default(); nb];
+        let mut psi = vec![0.0; nb];
+        let y0 = Self::gather(&blades, self.nu);
+        let mut n = first as usize;
+        let result = loop {
+            let mut y = y0.clone();
+            let blades_ref = &blades[..];
+            let mut force = |tau: f64, y: &[f64], f: &mut [f64]| {
+                let at = inputs.advanced(&rates, tau - t);
+                Self::derivative(blades_ref, tau, y, &at, f, &mut ints, &mut psi);
+            };
+            let err = stepper.advance_checked(t, h, n, &mut y, &mut force);
+            let finite = y.iter().all(|v| v.is_finite());
+            if finite && err <= tolerance {
+                break Ok((y, err));
+            }
+            if n >= MAX_SUBSTEPS || !finite {
+                break Err(ResponseError(format!(
+                    "the rotor step from t = {t} s over {h} s did not meet solver.tolerance = \
+                     {tolerance} with {n} sub-steps (estimated error {err:.3e})"
+                )));
+            }
+            n *= 2;
+        };
+        self.stepper = Some(stepper);
+        drop(blades);
+        let (y, err) = result?;
+        let m = y.len() - 3;
+        let per = m / nb;
+        for (k, b) in blades_mut.iter_mut().enumerate() {
+            b.set_y(&y[k * per..(k + 1) * per]);
+        }
+        self.nu = [y[m], y[m + 1], y[m + 2]];
+        self.last_error = err;
+        Ok(())
+    }
+}

@@ -1,0 +1,194 @@
+//! The model as a rotor (issue 13): `rotor.blades` = N identical blades at
+//! ψₖ = ψ + 2π(k−1)/N on one finite-element model and one set of modes, each with its own
+//! modal state; their loads summed at the hub; Pitt–Peters inflow coupling them
+//! ([`crate::flight::rotor`]); the shaft's thrust, torque and power and the multiblade
+//! coordinates of the tip motion ([`crate::flight::multiblade`]).
+//!
+//! Ours: with uniform or external inflow the blades do not interact, and each is stepped on
+//! its own exactly as a single-blade unit at its azimuth (`rotor.azimuth` + 2π(k−1)/N), so
+//! N = 4 is four N = 1 units to the last bit.
+
+use super::{Dynamics, Kind, Model, Parameters, dynamics};
+use crate::flight::FlightResponse;
+use crate::flight::multiblade;
+use crate::flight::rotor::DynamicInflow;
+use crate::model::flight::InflowKind;
+use crate::response::{BladeOutputs, Outputs, ResponseError, RotorOutputs};
+use crate::structure::fem::{FeModel, Modes};
+use std::f64::consts::PI;
+
+/// Azimuth of blade `k` (0-based) of `blades` relative to blade 1, rad.
+pub(super) fn azimuth_offset(k: usize, blades: i32) -> f64 {
+    multiblade::blade_azimuth(0.0, k, blades.max(1) as usize)
+}
+
+impl Model {
+    /// Every blade's response: blade k's is blade 1's set up at its own azimuth.
+    pub(super) fn blades_for(
+        params: &Parameters,
+        derived: &super::Derived,
+        fe: &FeModel,
+        modes: &Modes,
+        inputs: &super::Inputs,
+        u0: &nalgebra::DVector<f64>,
+        kind: &Kind,
+    ) -> Result<Vec<Dynamics>, ResponseError> {
+        let n = params.flight.blades.max(1) as usize;
+        (0..n)
+            .map(|k| {
+                if k == 0 {
+                    return Self::response_for(params, derived, fe, modes, inputs, u0, kind);
+                }
+                let mut p = params.clone();
+                p.azimuth += azimuth_offset(k, params.flight.blades);
+                Self::response_for(&p, derived, fe, modes, inputs, u0, kind)
+            })
+            .collect()
+    }
+
+    /// The Pitt–Peters state (from rest) under `rotor.inflow = pitt_peters`.
+    pub(super) fn inflow_for(params: &Parameters, flight: bool) -> Option<DynamicInflow> {
+        (flight && params.flight.inflow == InflowKind::PittPeters)
+            .then(|| DynamicInflow::new([0.0; 3]))
+    }
+
+    /// Number of blades.
+    pub fn n_blades(&self) -> usize {
+        self.blades.len()
+    }
+
+    /// The blades' forward-flight responses (None under the paper's hover model).
+    pub(super) fn flight_blades(&self) -> Option<Vec<&FlightResponse>> {
+        self.blades
+            .iter()
+            .map(|d| match d {
+                Dynamics::Flight(f) => Some(&**f),
+                Dynamics::Paper(_) => None,
+            })
+            .collect()
+    }
+
+    /// Blade `k`'s paper extras (its own azimuth).
+    fn extras_of(&self, k: usize) -> dynamics::PaperExtras {
+        let mut x = self.extras;
+        if k > 0 {
+            x.azimuth0 += azimuth_offset(k, self.params.flight.blades);
+        }
+        x
+    }
+
+    /// Advance every blade (and the inflow) from the current time by `dt`, inputs held.
+    pub(super) fn step_blades(&mut self, dt: f64) -> Result<(), ResponseError> {
+        let t = self.time;
+        if let Some(inflow) = &mut self.inflow {
+            let mut flights: Vec<&mut FlightResponse> = self
+                .blades
+                .iter_mut()
+                .filter_map(|d| match d {
+                    Dynamics::Flight(f) => Some(&mut **f),
+                    Dynamics::Paper(_) => None,
+                })
+                .collect();
+            inflow.step(&mut flights, t, dt)?;
+            self.apply_inputs();
+            return Ok(());
+        }
+        if self.blades.len() == 1 {
+            return self.blades[0].step(t, dt);
+        }
+        // On error nothing has moved: the blades stepped so far are put back.
+        let saved: Vec<_> = self.blades.iter().map(Dynamics::state).collect();
+        for k in 0..self.blades.len() {
+            if let Err(e) = self.blades[k].step(t, dt) {
+                for (b, s) in self.blades.iter_mut().zip(saved).take(k) {
+                    b.set_state(s);
+                }
+                return Err(e);
+            }
+        }
+        Ok(())
+    }
+
+    /// Blade `k`'s order-0 outputs at the current time (its hub loads its own).
+    fn blade_outputs(&self, k: usize) -> Outputs {
+        let t = self.time;
+        match &self.blades[k] {
+            Dynamics::Paper(r) => {
+                let mut o = r.output_derivatives(t, 0);
+                let a = r.azimuth_carrier();
+                let sc = (a.t == t).then_some((a.sin, a.cos));
+                dynamics::complete_paper(&mut o, &self.extras_of(k), r.load_inputs(), t, sc);
+                o
+            }
+            Dynamics::Flight(f) => {
+                let psi = self.params.omega * t + self.extras_of(k).azimuth0;
+                let mut o = dynamics::complete_flight(
+                    &f.outputs(t),
+                    psi,
+                    self.extras.root_offset,
+                    self.params.flight.clockwise,
+                );
+                o.error_estimate = f.error_estimate();
+                o
+            }
+        }
+    }
+
+    /// The order-0 outputs of the whole rotor: blade 1's own fields, the hub loads summed
+    /// over the blades, the rotor's outputs.
+    pub(super) fn rotor_outputs(&self) -> Outputs {
+        let mut o = self.blade_outputs(0);
+        let mut per = [BladeOutputs::default(); crate::response::MAX_BLADES];
+        per[0] = BladeOutputs::of(&o);
+        let mut torque = -(o.root_moment[2] + self.extras.root_offset * o.root_force[1]);
+        let mut thrust = o.root_shear;
+        let n = self.blades.len();
+        let mut sc = [(0.0, 0.0); crate::response::MAX_BLADES];
+        sc[0] = self.azimuth_sc(0, &o);
+        for (k, slot) in per.iter_mut().enumerate().take(n).skip(1) {
+            let b = self.blade_outputs(k);
+            *slot = BladeOutputs::of(&b);
+            for j in 0..3 {
+                o.hub_force[j] += b.hub_force[j];
+                o.hub_moment[j] += b.hub_moment[j];
+            }
+            torque -= b.root_moment[2] + self.extras.root_offset * b.root_force[1];
+            thrust += b.root_shear;
+            sc[k] = self.azimuth_sc(k, &b);
+            o.error_estimate = o.error_estimate.max(b.error_estimate);
+        }
+        if let Some(d) = &self.inflow {
+            o.error_estimate = o.error_estimate.max(d.last_error);
+        }
+        let radius = self.extras.root_offset + self.extras.length;
+        let q = self.params.rho * PI * radius * radius * (self.params.omega * radius).powi(2);
+        let sc = &sc[..n];
+        let coords = |f: fn(&BladeOutputs) -> f64| {
+            let v: Vec<f64> = per[..n].iter().map(f).collect();
+            multiblade::coordinates(&v, sc)
+        };
+        o.rotor = RotorOutputs {
+            blade: per,
+            thrust,
+            ct: if q > 0.0 { thrust / q } else { 0.0 },
+            shaft_torque: torque,
+            power: torque * self.params.omega,
+            mbc_flap: coords(|b| b.tip_w),
+            mbc_lag: coords(|b| b.tip_v),
+            mbc_twist: coords(|b| b.tip_theta),
+        };
+        o
+    }
+
+    /// (sin ψₖ, cos ψₖ) of blade `k` in the sense of rotation: the paper response's carried
+    /// azimuth when it is for now (no trigonometry), else from the reported azimuth.
+    fn azimuth_sc(&self, k: usize, o: &Outputs) -> (f64, f64) {
+        if let Dynamics::Paper(r) = &self.blades[k] {
+            let a = r.azimuth_carrier();
+            if a.t == self.time {
+                return (a.sin, a.cos);
+            }
+        }
+        o.azimuth.sin_cos()
+    }
+}
