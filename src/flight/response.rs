@@ -60,10 +60,10 @@ pub const PROBES: [f64; 5] = [0.1, 0.3, 0.5, 0.7, 0.9];
 
 /// Largest azimuth swept by one sub-step, rad (ours: 5°, so that the 1/rev and 2/rev loads
 /// are resolved before the error check refines further).
-const MAX_AZIMUTH_STEP: f64 = 5.0 * std::f64::consts::PI / 180.0;
+pub(crate) const MAX_AZIMUTH_STEP: f64 = 5.0 * std::f64::consts::PI / 180.0;
 
 /// Most sub-steps of one communication step before the step is refused.
-const MAX_SUBSTEPS: usize = 1 << 14;
+pub(crate) const MAX_SUBSTEPS: usize = 1 << 14;
 
 /// The inflow model.
 #[derive(Debug, Clone, Copy, PartialEq)]

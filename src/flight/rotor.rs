@@ -12,7 +12,7 @@
 
 use super::FlightResponse;
 use super::pitt_peters::{Condition, rate};
-use super::response::Integrals;
+use super::response::{Integrals, MAX_AZIMUTH_STEP, MAX_SUBSTEPS};
 use crate::model::{Input, Inputs};
 use crate::numeric::lawson::Lawson4;
 use crate::response::ResponseError;
@@ -27,10 +27,6 @@ pub struct DynamicInflow {
     /// The last step's error estimate (relative, step doubling).
     pub last_error: f64,
 }
-
-/// Largest azimuth of one sub-step and the most sub-steps, as for one blade.
-const MAX_AZIMUTH_STEP: f64 = 5.0 * PI / 180.0;
-const MAX_SUBSTEPS: usize = 1 << 14;
 
 /// `inputs` with the inflow inputs replaced by the state `nu`.
 pub fn with_inflow(mut inputs: Inputs, nu: [f64; 3]) -> Inputs {
