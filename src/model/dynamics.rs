@@ -50,6 +50,17 @@ impl Dynamics {
         }
     }
 
+    /// The modal state (qᵢ, q̇ᵢ) of kept mode `i` (no allocation).
+    pub fn pair(&self, i: usize) -> (f64, f64) {
+        match self {
+            Dynamics::Paper(r) => r.pair(i),
+            Dynamics::Flight(f) => {
+                let y = f.y();
+                (y[2 * i], y[2 * i + 1])
+            }
+        }
+    }
+
     /// Set the modal state.
     pub fn set_state(&mut self, pairs: impl IntoIterator<Item = (f64, f64)>) {
         match self {

@@ -148,8 +148,8 @@ impl Model {
             return self.spare_value(s);
         }
         match sl {
-            Slot::Q(b, i) => self.blades[b].state()[i].0,
-            Slot::V(b, i) => self.blades[b].state()[i].1,
+            Slot::Q(b, i) => self.blades[b].pair(i).0,
+            Slot::V(b, i) => self.blades[b].pair(i).1,
             Slot::Inflow(j) => self.inflow.as_ref().map_or(0.0, |d| d.nu[j]),
         }
     }

@@ -655,6 +655,11 @@ impl Response {
         self.x.iter().map(|x| (x[0], x[1]))
     }
 
+    /// The modal state (qᵢ, q̇ᵢ) of kept mode `i`.
+    pub fn pair(&self, i: usize) -> (f64, f64) {
+        (self.x[i][0], self.x[i][1])
+    }
+
     /// Set the modal state (as from [`Response::state`]); extra or missing entries are
     /// ignored / zero.
     pub fn set_state(&mut self, state: impl IntoIterator<Item = (f64, f64)>) {
