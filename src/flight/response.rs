@@ -604,7 +604,7 @@ impl FlightResponse {
     }
 
     /// q̈ᵢ = fᵢ − 2ζωᵢq̇ᵢ − ωᵢ²qᵢ: mode `i`'s acceleration under the modal force `force`.
-    fn acceleration(&self, i: usize, force: f64) -> f64 {
+    pub(crate) fn acceleration(&self, i: usize, force: f64) -> f64 {
         let (q, v) = (self.y[2 * i], self.y[2 * i + 1]);
         force - 2.0 * self.setup.damping_ratio * self.w[i] * v - self.w[i] * self.w[i] * q
     }

@@ -211,13 +211,23 @@ impl Model {
         }
         let at = variables::N_STATES - 3;
         dx[at..].iter_mut().for_each(|v| *v = 0.0);
+        if let (Some(d), Some(flights)) = (&self.inflow, self.flight_blades()) {
+            // One evaluation of every blade's forcing serves the blades and the inflow.
+            let n = flights[0].n_modes();
+            let mut f = vec![0.0; flights.len() * n + 3];
+            d.rates_now(&flights, self.time, &mut f);
+            for (b, fl) in flights.iter().enumerate() {
+                for i in 0..n {
+                    dx[b * PER_BLADE + m + i] = fl.acceleration(i, f[b * n + i]);
+                }
+            }
+            dx[at..].copy_from_slice(&f[flights.len() * n..]);
+            return;
+        }
         for (b, d) in self.blades.iter().enumerate() {
             let n = d.n_modes();
             let base = b * PER_BLADE + m;
             d.accelerations(self.time, &mut dx[base..base + n]);
-        }
-        if let Some(r) = self.inflow_rates() {
-            dx[at..].copy_from_slice(&r);
         }
     }
 
