@@ -406,6 +406,11 @@ impl FlightResponse {
         self.last_error = e;
     }
 
+    /// Turn the blade by `offset` rad in azimuth (ψ₀ += offset).
+    pub(crate) fn shift_azimuth(&mut self, offset: f64) {
+        self.setup.azimuth0 += offset;
+    }
+
     /// The modal state, interleaved (q₀, q̇₀, q₁, q̇₁, …).
     pub(crate) fn y(&self) -> &[f64] {
         &self.y

@@ -50,6 +50,19 @@ impl Dynamics {
         }
     }
 
+    /// Turn the blade by `offset` in azimuth (blade k of a rotor is blade 1's response at
+    /// ψ + 2π(k−1)/N: the set-up is the same, only the azimuth of its loads differs).
+    pub fn shift_azimuth(&mut self, offset: f64) {
+        match self {
+            Dynamics::Paper(r) => {
+                let mut load = *r.load_inputs();
+                load.azimuth += offset;
+                r.set_load(&load);
+            }
+            Dynamics::Flight(f) => f.shift_azimuth(offset),
+        }
+    }
+
     /// The modal state (qᵢ, q̇ᵢ) of kept mode `i` (no allocation).
     pub fn pair(&self, i: usize) -> (f64, f64) {
         match self {

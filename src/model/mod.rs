@@ -297,11 +297,11 @@ impl Model {
             inputs = crate::flight::rotor::with_inflow(inputs, d.nu);
             rates = crate::flight::rotor::with_inflow(rates, [0.0; 3]);
         }
+        let load = Self::load_with_rates(&self.params, &self.derived, &inputs, &rates);
         for (k, b) in self.blades.iter_mut().enumerate() {
             match b {
                 Dynamics::Paper(r) => {
-                    let mut load =
-                        Self::load_with_rates(&self.params, &self.derived, &inputs, &rates);
+                    let mut load = load;
                     load.azimuth += rotor::azimuth_offset(k, self.params.flight.blades);
                     r.set_load(&load)
                 }

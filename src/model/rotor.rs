@@ -33,17 +33,16 @@ impl Model {
         u0: &nalgebra::DVector<f64>,
         kind: &Kind,
     ) -> Result<Vec<Dynamics>, ResponseError> {
+        let first = Self::response_for(params, derived, fe, modes, inputs, u0, kind)?;
         let n = params.flight.blades.max(1) as usize;
-        (0..n)
-            .map(|k| {
-                if k == 0 {
-                    return Self::response_for(params, derived, fe, modes, inputs, u0, kind);
-                }
-                let mut p = params.clone();
-                p.azimuth += azimuth_offset(k, params.flight.blades);
-                Self::response_for(&p, derived, fe, modes, inputs, u0, kind)
-            })
-            .collect()
+        let mut blades = Vec::with_capacity(n);
+        for k in 1..n {
+            let mut d = first.clone();
+            d.shift_azimuth(azimuth_offset(k, params.flight.blades));
+            blades.push(d);
+        }
+        blades.insert(0, first);
+        Ok(blades)
     }
 
     /// The Pitt–Peters state (from rest) under `rotor.inflow = pitt_peters`.
@@ -122,14 +121,12 @@ impl Model {
             }
             Dynamics::Flight(f) => {
                 let psi = self.params.omega * t + self.extras_of(k).azimuth0;
-                let mut o = dynamics::complete_flight(
+                dynamics::complete_flight(
                     &f.outputs(t),
                     psi,
                     self.extras.root_offset,
                     self.params.flight.clockwise,
-                );
-                o.error_estimate = f.error_estimate();
-                o
+                )
             }
         }
     }
@@ -155,11 +152,8 @@ impl Model {
             torque -= b.root_moment[2] + self.extras.root_offset * b.root_force[1];
             thrust += b.root_shear;
             sc[k] = self.azimuth_sc(k, &b);
-            o.error_estimate = o.error_estimate.max(b.error_estimate);
         }
-        if let Some(d) = &self.inflow {
-            o.error_estimate = o.error_estimate.max(d.last_error);
-        }
+        o.error_estimate = self.error_estimate();
         let radius = self.extras.root_offset + self.extras.length;
         let q = self.params.rho * PI * radius * radius * (self.params.omega * radius).powi(2);
         let sc = &sc[..n];
