@@ -559,20 +559,37 @@ impl Model {
         // represent is lost, and the quasi-static residual is recomputed for the new Ω.
         // The response is rebuilt of the same kind; it projects the displacement
         // (qᵢ = φᵢᵀ M u); the velocity likewise. Blade by blade, each at its azimuth.
+        // Blade 1's response is built from its displacement; blade k's is that response turned
+        // to its azimuth (as at initialization), with its own state projected the same way.
         let kind = Kind::of(self.is_flight(), &self.airfoil);
-        let mut blades = Vec::with_capacity(self.blades.len());
+        let mut blades: Vec<Dynamics> = Vec::with_capacity(self.blades.len());
         for (k, old) in self.blades.iter().enumerate() {
             let n_old = old.n_modes();
             let phi_old = self.modes.shapes.columns(0, n_old);
             let (q, v): (Vec<f64>, Vec<f64>) = old.state().into_iter().unzip();
             let u = phi_old * nalgebra::DVector::from_vec(q);
             let ud = phi_old * nalgebra::DVector::from_vec(v);
-            let mut p = params.clone();
-            p.azimuth += rotor::azimuth_offset(k, params.flight.blades);
-            let mut d = Self::response_for(&p, &derived, &fe, &modes, &self.inputs, &u, &kind)?;
-            let phi_new = modes.shapes.columns(0, d.n_modes());
+            let mut d = match blades.first() {
+                None => {
+                    Self::response_for(&params, &derived, &fe, &modes, &self.inputs, &u, &kind)?
+                }
+                Some(first) => {
+                    let mut d = first.clone();
+                    d.shift_azimuth(rotor::azimuth_offset(k, params.flight.blades));
+                    d
+                }
+            };
+            let n_new = d.n_modes();
+            let q_new: Vec<f64> = if k == 0 {
+                d.state().into_iter().map(|(q, _)| q).collect()
+            } else {
+                let mu = &fe.mass * &u;
+                (0..n_new)
+                    .map(|i| modes.shapes.column(i).dot(&mu))
+                    .collect()
+            };
+            let phi_new = modes.shapes.columns(0, n_new);
             let v_new = phi_new.transpose() * (&fe.mass * &ud);
-            let q_new: Vec<f64> = d.state().into_iter().map(|(q, _)| q).collect();
             d.set_state(q_new.into_iter().zip(v_new.iter().copied()));
             blades.push(d);
         }
