@@ -38,8 +38,16 @@ fn four_blades_equal_four_single_blades_through_a_rotor_speed_change() {
         for k in 0..4 {
             let one = run(1, TAU * k as f64 / 4.0, flight).outputs();
             let b = rotor.rotor.blade[k];
-            assert_eq!(b.tip_w.to_bits(), one.tip_w.to_bits(), "blade {k} flight {flight}");
-            assert_eq!(b.root_shear.to_bits(), one.root_shear.to_bits(), "blade {k}");
+            assert_eq!(
+                b.tip_w.to_bits(),
+                one.tip_w.to_bits(),
+                "blade {k} flight {flight}"
+            );
+            assert_eq!(
+                b.root_shear.to_bits(),
+                one.root_shear.to_bits(),
+                "blade {k}"
+            );
             assert_eq!(b.root_flap_moment.to_bits(), one.root_flap_moment.to_bits());
             for (h, f) in hub.iter_mut().zip(one.hub_force) {
                 *h += f;

@@ -554,18 +554,15 @@ impl Model {
             &self.inputs,
             self.blade.as_deref(),
         )?;
-        // Carry the physical displacement and velocity of the kept modes over by projection
-        // on the new modes (q_new = Φ_newᵀ M Φ_old q_old); what the new truncated modes cannot
-        // represent is lost, and the quasi-static residual is recomputed for the new Ω.
-        // The response is rebuilt of the same kind; it projects the displacement
-        // (qᵢ = φᵢᵀ M u); the velocity likewise. Blade by blade, each at its azimuth.
-        // Blade 1's response is built from its displacement; blade k's is that response turned
-        // to its azimuth (as at initialization), with its own state projected the same way.
+        // Carry each blade's physical displacement and velocity over by projection on the new
+        // modes (q_new = Φ_newᵀ M Φ_old q_old); what the new truncated modes cannot represent
+        // is lost, and the quasi-static residual is recomputed for the new Ω. The response is
+        // rebuilt of the same kind for blade 1; blade k's is that response turned to its
+        // azimuth, as at initialization.
         let kind = Kind::of(self.is_flight(), &self.airfoil);
         let mut blades: Vec<Dynamics> = Vec::with_capacity(self.blades.len());
         for (k, old) in self.blades.iter().enumerate() {
-            let n_old = old.n_modes();
-            let phi_old = self.modes.shapes.columns(0, n_old);
+            let phi_old = self.modes.shapes.columns(0, old.n_modes());
             let (q, v): (Vec<f64>, Vec<f64>) = old.state().into_iter().unzip();
             let u = phi_old * nalgebra::DVector::from_vec(q);
             let ud = phi_old * nalgebra::DVector::from_vec(v);
@@ -580,17 +577,10 @@ impl Model {
                 }
             };
             let n_new = d.n_modes();
-            let q_new: Vec<f64> = if k == 0 {
-                d.state().into_iter().map(|(q, _)| q).collect()
-            } else {
-                let mu = &fe.mass * &u;
-                (0..n_new)
-                    .map(|i| modes.shapes.column(i).dot(&mu))
-                    .collect()
-            };
-            let phi_new = modes.shapes.columns(0, n_new);
-            let v_new = phi_new.transpose() * (&fe.mass * &ud);
-            d.set_state(q_new.into_iter().zip(v_new.iter().copied()));
+            let mu = &fe.mass * &u;
+            let q_new = (0..n_new).map(|i| modes.shapes.column(i).dot(&mu));
+            let v_new = modes.shapes.columns(0, n_new).transpose() * (&fe.mass * &ud);
+            d.set_state(q_new.zip(v_new.iter().copied()));
             blades.push(d);
         }
         let extras = Self::extras(&params, &fe);
