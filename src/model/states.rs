@@ -189,7 +189,10 @@ impl Model {
             let n = d.n_modes();
             d.set_state((0..n).map(|i| (x[base + i], x[base + m + i])));
         }
-        self.spare = x.to_vec();
+        // Every slot's value is kept (the spare ones are read from here); the buffer is
+        // reused across the integrator's calls.
+        self.spare.clear();
+        self.spare.extend_from_slice(x);
         if let Some(d) = &mut self.inflow {
             let at = variables::N_STATES - 3;
             d.nu = [x[at], x[at + 1], x[at + 2]];
@@ -202,7 +205,8 @@ impl Model {
     pub fn state_derivatives(&self, dx: &mut [f64]) {
         let m = variables::MAX_MODES;
         let blades = super::flight::MAX_BLADES as usize;
-        // Spare slots: d(q)/dt = q̇, d(q̇)/dt = 0, inflow 0.
+        // Every q slot's derivative is its q̇ slot; the q̇ and inflow slots are 0 (the spare
+        // ones stay so) until the rotor's own fill theirs below.
         for b in 0..blades {
             for i in 0..m {
                 dx[b * PER_BLADE + i] = self.state_value(b * PER_BLADE + m + i);
