@@ -158,8 +158,8 @@ impl Model {
         let q = self.params.rho * PI * radius * radius * (self.params.omega * radius).powi(2);
         let sc = &sc[..n];
         let coords = |f: fn(&BladeOutputs) -> f64| {
-            let v: Vec<f64> = per[..n].iter().map(f).collect();
-            multiblade::coordinates(&v, sc)
+            let v: [f64; crate::response::MAX_BLADES] = std::array::from_fn(|k| f(&per[k]));
+            multiblade::coordinates(&v[..n], sc)
         };
         o.rotor = RotorOutputs {
             blade: per,
