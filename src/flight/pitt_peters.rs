@@ -142,4 +142,37 @@ mod tests {
             }
         }
     }
+
+    /// Forward flight under thrust alone: the steady state is Glauert's momentum inflow
+    /// ν0 = C_T/(2√(μ² + λ²)) and the longitudinal gradient of Pitt and Peters' published
+    /// form, κ_x = νc/ν0 = (15π/32) tan(χ/2) (Johnson, Rotorcraft Aeromechanics, §11.3;
+    /// positive: the inflow rises toward the tail, ψ = 0), with no lateral gradient.
+    #[test]
+    fn thrust_alone_gives_glauert_and_the_published_gradient() {
+        for &(mu, climb) in &[(0.1, 0.0), (0.2, 0.01), (0.35, -0.005)] {
+            let cond = Condition { mu, climb };
+            let ct = 0.006;
+            // ν0 from Glauert by bisection (independent of `rate`), νc from the gradient.
+            let (mut lo, mut hi) = (0.0, 0.2);
+            for _ in 0..200 {
+                let mid: f64 = 0.5 * (lo + hi);
+                let lam = climb + mid;
+                if mid * 2.0 * (mu * mu + lam * lam).sqrt() > ct {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            let nu0: f64 = 0.5 * (lo + hi);
+            let lam = climb + nu0;
+            let chi = (mu / lam.abs()).atan();
+            let nuc = 15.0 * PI / 32.0 * (chi / 2.0).tan() * nu0;
+            let r = rate([nu0, 0.0, nuc], [ct, 0.0, 0.0], cond);
+            let scale = ct / MASS[0];
+            for v in r {
+                assert!(v.abs() < 1e-12 * scale, "mu {mu}: {r:?}");
+            }
+            assert!(nuc > 0.0);
+        }
+    }
 }
