@@ -55,7 +55,7 @@ pub struct RbOutputs {
 
 impl From<Outputs> for RbOutputs {
     fn from(o: Outputs) -> RbOutputs {
-        let Outputs {
+        let crate::response::Outputs {
             tip_w,
             tip_w_dot,
             tip_theta,
@@ -70,7 +70,7 @@ impl From<Outputs> for RbOutputs {
             root_inplane_shear,
             root_lag_moment,
             ..
-        } = o;
+        } = o.blade;
         RbOutputs {
             tip_w,
             tip_w_dot,

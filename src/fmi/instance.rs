@@ -119,7 +119,38 @@ pub struct Instance {
     /// input, an input derivative or a tunable parameter, fmi2SetTime and
     /// fmi2SetContinuousStates, a rebuilt model, an FMU-state restore, fmi2Reset, a caught
     /// panic. Not part of the FMU state (a restore clears it).
-    outputs: Option<Outputs>,
+    outputs: OutputCache,
+}
+
+/// The cached outputs and whether they are for the model as it is now (filled in place).
+#[derive(Default)]
+pub(crate) struct OutputCache {
+    fresh: bool,
+    value: Outputs,
+}
+
+impl OutputCache {
+    /// Whether the cache holds the current outputs.
+    #[cfg(test)]
+    pub(crate) fn is_fresh(&self) -> bool {
+        self.fresh
+    }
+
+    /// Forget the cached outputs.
+    #[inline]
+    pub(crate) fn clear(&mut self) {
+        self.fresh = false;
+    }
+
+    /// The outputs now: the cached ones, or evaluated once into the cache.
+    #[inline]
+    fn get(&mut self, model: &Model) -> &Outputs {
+        if !self.fresh {
+            model.outputs_into(&mut self.value);
+            self.fresh = true;
+        }
+        &self.value
+    }
 }
 
 /// The input of an input variable's name.
@@ -176,7 +207,7 @@ impl Instance {
             init_failure: None,
             states_changed: false,
             stop_time: None,
-            outputs: None,
+            outputs: OutputCache::default(),
         }
     }
 
@@ -204,13 +235,7 @@ impl Instance {
     /// cached outputs are stale.
     #[inline]
     fn outputs_changed(&mut self) {
-        self.outputs = None;
-    }
-
-    /// The outputs now: the cached ones, or evaluated once and cached.
-    #[inline]
-    fn current_outputs<'a>(outputs: &'a mut Option<Outputs>, model: &Model) -> &'a Outputs {
-        outputs.get_or_insert_with(|| model.outputs())
+        self.outputs.clear();
     }
 
     /// Whether the instance has not yet left Initialization Mode.
@@ -543,9 +568,7 @@ impl Instance {
                     };
                     let value = match v.access {
                         // Evaluated once after a change, on the first output asked for.
-                        Access::Output(get) => {
-                            get.of(Self::current_outputs(&mut self.outputs, model))
-                        }
+                        Access::Output(get) => get.of(self.outputs.get(model)),
                         Access::Calculated(get, i) | Access::Local(get, i) => get(model, i),
                         _ => unreachable!(),
                     };

@@ -2,6 +2,7 @@
 //! blade-element response, behind one interface, and the outputs both report beyond the
 //! paper's (rotating- and hub-frame root loads, azimuth, angles, station values).
 
+use super::Outputs as ModelOutputs;
 use crate::flight::frames::{Triad, mirror_axial, mirror_polar};
 use crate::flight::{FlightOutputs, FlightResponse, PROBES};
 use crate::response::{
@@ -237,8 +238,8 @@ pub fn complete_flight(f: &FlightOutputs, psi: f64, root_offset: f64, clockwise:
     o
 }
 
-/// Every output as one array (the order of the fields of [`Outputs`]).
-fn flatten(o: &Outputs) -> Vec<f64> {
+/// Every output as one array (the order of the fields of [`Outputs`], then the rotor's).
+fn flatten(o: &ModelOutputs) -> Vec<f64> {
     let mut v = vec![
         o.tip_w,
         o.tip_w_dot,
@@ -275,10 +276,10 @@ fn flatten(o: &Outputs) -> Vec<f64> {
 /// Length of [`flatten`]'s array.
 const FLAT: usize = 39 + MAX_BLADES * BLADE_FIELDS + 4 + 12;
 
-fn unflatten(v: &[f64]) -> Outputs {
+fn unflatten(v: &[f64]) -> ModelOutputs {
     let a3 = |k: usize| [v[k], v[k + 1], v[k + 2]];
     let a5 = |k: usize| [v[k], v[k + 1], v[k + 2], v[k + 3], v[k + 4]];
-    Outputs {
+    let blade = Outputs {
         tip_w: v[0],
         tip_w_dot: v[1],
         tip_theta: v[2],
@@ -302,6 +303,9 @@ fn unflatten(v: &[f64]) -> Outputs {
         alpha: a5(28),
         inflow: a5(33),
         error_estimate: v[38],
+    };
+    ModelOutputs {
+        blade,
         rotor: {
             let at = 39 + MAX_BLADES * BLADE_FIELDS;
             let a4 = |k: usize| [v[k], v[k + 1], v[k + 2], v[k + 3]];
@@ -327,7 +331,7 @@ fn unflatten(v: &[f64]) -> Outputs {
 /// δ = 2·10⁻⁴ s (ours: of order (Ωδ)^(4−order) relative for the rotor's harmonics). The
 /// azimuth's derivative is Ω (its wrap is skipped); the error estimate's is 0. A step that
 /// fails makes every value NaN (the FMI layer refuses a non-finite value with an error).
-pub fn numerical_derivative(m: &super::Model, order: usize) -> Outputs {
+pub fn numerical_derivative(m: &super::Model, order: usize) -> ModelOutputs {
     const DELTA: f64 = 2e-4;
     let mut ys = Vec::with_capacity(4);
     let mut c = m.clone();
@@ -354,8 +358,8 @@ pub fn numerical_derivative(m: &super::Model, order: usize) -> Outputs {
 }
 
 /// The numerical derivative `num` with the paper response's exact fields from `exact`.
-pub fn merge_exact(num: Outputs, exact: Outputs) -> Outputs {
-    Outputs {
+pub fn merge_exact(num: ModelOutputs, exact: Outputs) -> ModelOutputs {
+    let blade = Outputs {
         root_force: num.root_force,
         root_moment: num.root_moment,
         hub_force: num.hub_force,
@@ -366,8 +370,11 @@ pub fn merge_exact(num: Outputs, exact: Outputs) -> Outputs {
         alpha: num.alpha,
         inflow: num.inflow,
         error_estimate: 0.0,
-        rotor: num.rotor,
         ..exact
+    };
+    ModelOutputs {
+        blade,
+        rotor: num.rotor,
     }
 }
 
@@ -380,10 +387,10 @@ mod tests {
     /// round trip in place.
     #[test]
     fn flatten_covers_every_output_once() {
-        let n = flatten(&Outputs::default()).len();
+        let n = flatten(&ModelOutputs::default()).len();
         assert_eq!(
             n * std::mem::size_of::<f64>(),
-            std::mem::size_of::<Outputs>()
+            std::mem::size_of::<ModelOutputs>()
         );
         let v: Vec<f64> = (0..n).map(|k| k as f64 + 0.5).collect();
         assert_eq!(flatten(&unflatten(&v)), v);

@@ -22,7 +22,7 @@ pub use states::{DynamicState, Slot};
 
 use crate::aero;
 use crate::blade::BladeFile;
-pub use crate::response::Outputs;
+use crate::response::RotorOutputs;
 use crate::response::{LoadInputs, Response, ResponseError};
 use crate::section::SectionProperties;
 use crate::structure::closed_form::PaperFrequencies;
@@ -135,6 +135,28 @@ pub struct Model {
     /// kept and read back, with d(q)/dt = q̇, d(q̇)/dt = 0 (0 for an inflow slot), and no
     /// output depends on them. Not part of the serialized FMU state (they restart at 0).
     spare: Vec<f64>,
+}
+
+/// The model's outputs: blade 1's ([`crate::response::Outputs`], with the hub loads summed
+/// over the rotor's blades) and the rotor's; blade 1's fields are read through it as its own
+/// (`Deref`). Kept apart so that the blade-level computations copy only a blade's fields.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Outputs {
+    pub blade: crate::response::Outputs,
+    pub rotor: RotorOutputs,
+}
+
+impl std::ops::Deref for Outputs {
+    type Target = crate::response::Outputs;
+    fn deref(&self) -> &crate::response::Outputs {
+        &self.blade
+    }
+}
+
+impl std::ops::DerefMut for Outputs {
+    fn deref_mut(&mut self) -> &mut crate::response::Outputs {
+        &mut self.blade
+    }
 }
 
 /// Which response [`Model::response_for`] builds.
@@ -655,7 +677,16 @@ impl Model {
 
     /// Outputs at the current time.
     pub fn outputs(&self) -> Outputs {
-        self.output_derivatives(0)
+        let mut o = Outputs::default();
+        self.outputs_into(&mut o);
+        o
+    }
+
+    /// The outputs at the current time, written into `out` (every field; the FMI layer's
+    /// cache is filled in place, not moved).
+    pub fn outputs_into(&self, out: &mut Outputs) {
+        self.rotor_outputs_into(out);
+        out.pitch = self.base_pitch() + self.inputs[Input::Collective];
     }
 
     /// The `order`-th time derivative of the outputs at the current time, the inputs moving
@@ -665,15 +696,14 @@ impl Model {
     /// [`dynamics`] and every output of forward flight are differentiated numerically for
     /// order ≥ 1 ([`dynamics::numerical_derivative`]).
     pub fn output_derivatives(&self, order: usize) -> Outputs {
-        // The applied pitch moves with the collective, linearly.
+        // The applied pitch moves with the collective, linearly (order 0: `outputs_into`).
         let pitch = match order {
-            0 => self.base_pitch() + self.inputs[Input::Collective],
             1 => self.input_rates[Input::Collective],
             _ => 0.0,
         };
         let t = self.time;
         let mut out = match (&self.blades[0], order) {
-            (_, 0) => self.rotor_outputs(),
+            (_, 0) => return self.outputs(),
             (Dynamics::Paper(r), _) => {
                 let exact = r.output_derivatives(t, order);
                 let num = dynamics::numerical_derivative(self, order);

@@ -8,12 +8,12 @@
 //! its own exactly as a single-blade unit at its azimuth (`rotor.azimuth` + 2π(k−1)/N), so
 //! N = 4 is four N = 1 units to the last bit.
 
-use super::{Dynamics, Kind, Model, Parameters, dynamics};
+use super::{Dynamics, Kind, Model, Outputs, Parameters, dynamics};
 use crate::flight::FlightResponse;
 use crate::flight::multiblade;
 use crate::flight::rotor::DynamicInflow;
 use crate::model::flight::InflowKind;
-use crate::response::{BladeOutputs, Outputs, ResponseError, RotorOutputs};
+use crate::response::{BladeOutputs, ResponseError};
 use crate::structure::fem::{FeModel, Modes};
 use std::f64::consts::PI;
 
@@ -109,7 +109,7 @@ impl Model {
     }
 
     /// Blade `k`'s order-0 outputs at the current time (its hub loads its own).
-    fn blade_outputs(&self, k: usize) -> Outputs {
+    fn blade_outputs(&self, k: usize) -> crate::response::Outputs {
         let t = self.time;
         match &self.blades[k] {
             Dynamics::Paper(r) => {
@@ -131,52 +131,51 @@ impl Model {
         }
     }
 
-    /// The order-0 outputs of the whole rotor: blade 1's own fields, the hub loads summed
-    /// over the blades, the rotor's outputs.
-    pub(super) fn rotor_outputs(&self) -> Outputs {
-        let mut o = self.blade_outputs(0);
-        let mut per = [BladeOutputs::default(); crate::response::MAX_BLADES];
-        per[0] = BladeOutputs::of(&o);
-        let mut torque = -(o.root_moment[2] + self.extras.root_offset * o.root_force[1]);
+    /// The order-0 outputs of the whole rotor into `out`: blade 1's own fields, the hub loads
+    /// summed over the blades, the rotor's outputs (every field written, in place).
+    pub(super) fn rotor_outputs_into(&self, out: &mut Outputs) {
+        out.blade = self.blade_outputs(0);
+        let r0 = self.extras.root_offset;
+        let o = &mut out.blade;
+        let r = &mut out.rotor;
+        r.blade[0] = BladeOutputs::of(o);
+        let mut torque = -(o.root_moment[2] + r0 * o.root_force[1]);
         let mut thrust = o.root_shear;
         let n = self.blades.len();
         let mut sc = [(0.0, 0.0); crate::response::MAX_BLADES];
-        sc[0] = self.azimuth_sc(0, &o);
-        for (k, slot) in per.iter_mut().enumerate().take(n).skip(1) {
+        sc[0] = self.azimuth_sc(0, o);
+        for (k, sck) in sc.iter_mut().enumerate().take(n).skip(1) {
             let b = self.blade_outputs(k);
-            *slot = BladeOutputs::of(&b);
+            r.blade[k] = BladeOutputs::of(&b);
             for j in 0..3 {
                 o.hub_force[j] += b.hub_force[j];
                 o.hub_moment[j] += b.hub_moment[j];
             }
-            torque -= b.root_moment[2] + self.extras.root_offset * b.root_force[1];
+            torque -= b.root_moment[2] + r0 * b.root_force[1];
             thrust += b.root_shear;
-            sc[k] = self.azimuth_sc(k, &b);
+            *sck = self.azimuth_sc(k, &b);
         }
+        r.blade[n..].fill(BladeOutputs::default());
         o.error_estimate = self.error_estimate();
-        let radius = self.extras.root_offset + self.extras.length;
+        let radius = r0 + self.extras.length;
         let q = self.params.rho * PI * radius * radius * (self.params.omega * radius).powi(2);
         let sc = &sc[..n];
-        let coords = |f: fn(&BladeOutputs) -> f64| {
-            let v: [f64; crate::response::MAX_BLADES] = std::array::from_fn(|k| f(&per[k]));
+        let coords = |f: fn(&BladeOutputs) -> f64, blades: &[BladeOutputs]| {
+            let v: [f64; crate::response::MAX_BLADES] = std::array::from_fn(|k| f(&blades[k]));
             multiblade::coordinates(&v[..n], sc)
         };
-        o.rotor = RotorOutputs {
-            blade: per,
-            thrust,
-            ct: if q > 0.0 { thrust / q } else { 0.0 },
-            shaft_torque: torque,
-            power: torque * self.params.omega,
-            mbc_flap: coords(|b| b.tip_w),
-            mbc_lag: coords(|b| b.tip_v),
-            mbc_twist: coords(|b| b.tip_theta),
-        };
-        o
+        r.thrust = thrust;
+        r.ct = if q > 0.0 { thrust / q } else { 0.0 };
+        r.shaft_torque = torque;
+        r.power = torque * self.params.omega;
+        r.mbc_flap = coords(|b| b.tip_w, &r.blade);
+        r.mbc_lag = coords(|b| b.tip_v, &r.blade);
+        r.mbc_twist = coords(|b| b.tip_theta, &r.blade);
     }
 
     /// (sin ψₖ, cos ψₖ) of blade `k` in the sense of rotation: the paper response's carried
     /// azimuth when it is for now (no trigonometry), else from the reported azimuth.
-    fn azimuth_sc(&self, k: usize, o: &Outputs) -> (f64, f64) {
+    fn azimuth_sc(&self, k: usize, o: &crate::response::Outputs) -> (f64, f64) {
         if let Dynamics::Paper(r) = &self.blades[k] {
             let a = r.azimuth_carrier();
             if a.t == self.time {

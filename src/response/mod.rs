@@ -197,8 +197,6 @@ pub struct Outputs {
     pub inflow: [f64; 5],
     /// The forward-flight step's local error estimate, relative (0 for exact stepping).
     pub error_estimate: f64,
-    /// The rotor's outputs (`rotor.blades` blades; the hub loads above are their sum).
-    pub rotor: RotorOutputs,
 }
 
 /// Most blades of a rotor (`rotor.blades`).

@@ -55,7 +55,7 @@ impl Instance {
         }
         // Step from the host's time (equal within the tolerance): no drift between the
         // clocks.
-        self.outputs = None;
+        self.outputs.clear();
         model.set_time(current);
         let result = model.step(step);
         // Interpolated inputs stand at their end-of-step values.

@@ -126,7 +126,7 @@ fn an_input_derivative_invalidates() {
     let r = inst.set_real_input_derivatives(&[vr("rotor.collective")], &[1], &[2.0]);
     assert_eq!(r, Status::Ok);
     assert!(
-        inst.outputs.is_none(),
+        !inst.outputs.is_fresh(),
         "the cache survived an input derivative"
     );
     assert_eq!(bits(&served(&mut inst)), bits(&fresh(&inst)));

@@ -73,7 +73,7 @@ pub(super) fn variables(t: &mut Table) {
         "shaft power rotor.shaft_torque * rotor.omega",
         OutputGet::Field(|o| o.rotor.power),
     );
-    type Get = fn(&crate::response::Outputs, usize) -> f64;
+    type Get = fn(&crate::model::Outputs, usize) -> f64;
     let mbc: [(&str, &'static str, &str, Get); 3] = [
         ("flap", "m", "tip.w", |o, i| o.rotor.mbc_flap[i]),
         ("lag", "m", "tip.v", |o, i| o.rotor.mbc_lag[i]),
