@@ -9,7 +9,8 @@
 //! - [`inertia`]: Sylvester inertia counts of a pencil;
 //! - [`lanczos`]: shift-invert Lanczos; [`eigen`]: the lowest eigenpairs of a pencil;
 //! - [`static_solve`]: `K u = f` with iterative refinement;
-//! - [`lawson`]: Lawson's integrating-factor RK4 for forced modal oscillators.
+//! - [`lawson`]: Lawson's integrating-factor RK4 for forced modal oscillators;
+//! - [`newton`]: Newton–chord iteration with a difference Jacobian and a step bound.
 
 pub(crate) mod band;
 pub(crate) mod band_lu;
@@ -19,6 +20,7 @@ pub(crate) mod eigen;
 pub(crate) mod inertia;
 pub(crate) mod lanczos;
 pub(crate) mod lawson;
+pub(crate) mod newton;
 pub mod static_solve;
 pub(crate) mod tridiagonal;
 
