@@ -12,6 +12,7 @@ pub mod pitt_peters;
 pub mod response;
 pub mod rotor;
 pub mod strip;
+pub mod trim;
 
 pub use response::{FlightOutputs, FlightResponse, FlightSetup, InflowModel, PROBES};
 pub use strip::{Polar, SectionLoads, Strip};

@@ -203,6 +203,9 @@ pub struct FlightOutputs {
     pub alpha: [f64; 5],
     /// Inflow ratio U_P/(ΩR) at [`PROBES`].
     pub inflow: [f64; 5],
+    /// ∫ r F_n dr of the aerodynamic normal load about the hub centre, N m (Pitt–Peters'
+    /// forcing; the trim's).
+    pub lift_moment: f64,
 }
 
 /// The forward-flight modal model.
@@ -692,6 +695,7 @@ impl FlightResponse {
         b.root_lag_moment =
             ints.inplane_moment - sums.inplane_moment_acc + sums.inplane_k_moment - sums.lag_cf;
         b.aero_lift = ints.lift;
+        o.lift_moment = ints.lift_moment;
         o.root_radial = self.tension + ints.radial;
         let q: Vec<f64> = self.y.iter().step_by(2).copied().collect();
         let dot = |a: &[f64]| a.iter().zip(&q).map(|(x, y)| x * y).sum::<f64>();

@@ -266,6 +266,10 @@ pub fn declared_range(name: &str) -> (Option<f64>, Option<f64>) {
         "aero.drag_coefficient" => (Some(0.0), Some(2.0)),
         "solver.tolerance" => (Some(0.0), Some(1e-2)),
         "rotor.blades" => (Some(1.0), Some(crate::model::flight::MAX_BLADES as f64)),
+        "trim.thrust_target" => (
+            Some(-crate::model::flight::MAX_THRUST_TARGET),
+            Some(crate::model::flight::MAX_THRUST_TARGET),
+        ),
         _ => match crate::model::Input::by_name(name) {
             // Every input's range is its row's (crate::model::input).
             Some(i) => (Some(-i.info().limit), Some(i.info().limit)),

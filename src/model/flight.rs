@@ -42,6 +42,16 @@ pub enum InflowKind {
     External = 3,
 }
 
+/// `trim.mode`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TrimMode {
+    /// The controls are the inputs alone.
+    None = 1,
+    /// Collective and cyclics solved at initialization for `trim.thrust_target` and zero
+    /// mean hub roll and pitch moments ([`crate::flight::trim`]).
+    ThrustAndMoments = 2,
+}
+
 macro_rules! from_index {
     ($t:ty, $($v:ident = $i:literal),+) => {
         impl $t {
@@ -58,6 +68,7 @@ macro_rules! from_index {
 from_index!(AeroModel, Auto = 1, Paper = 2, BladeElement = 3);
 from_index!(RootKind, Clamped = 1, Hinged = 2);
 from_index!(InflowKind, Uniform = 1, PittPeters = 2, External = 3);
+from_index!(TrimMode, None = 1, ThrustAndMoments = 2);
 
 /// The forward-flight parameters.
 #[derive(Debug, Clone, PartialEq)]
@@ -96,7 +107,18 @@ pub struct FlightParameters {
     /// `solver.tolerance`: the relative local error per sub-step of the forward-flight
     /// stepping.
     pub tolerance: f64,
+    /// `trim.mode`.
+    pub trim: TrimMode,
+    /// `trim.thrust_target`, N: the rotor thrust the trim solves for.
+    pub thrust_target: f64,
 }
+
+/// The default `trim.thrust_target`, N: the default `aero.gross_weight` (the paper's 2500 kg
+/// Bo 105).
+pub const DEFAULT_THRUST_TARGET: f64 = 24525.0;
+
+/// Largest |`trim.thrust_target`|, N (ours: 100 times the default, past any helicopter).
+pub const MAX_THRUST_TARGET: f64 = 100.0 * DEFAULT_THRUST_TARGET;
 
 impl Default for FlightParameters {
     fn default() -> Self {
@@ -117,6 +139,8 @@ impl Default for FlightParameters {
             blades: 1,
             elastic_twist: false,
             tolerance: 1e-7,
+            trim: TrimMode::None,
+            thrust_target: DEFAULT_THRUST_TARGET,
         }
     }
 }
@@ -164,11 +188,24 @@ impl FlightParameters {
             self.tolerance > 0.0 && self.tolerance <= 1e-2,
             "must lie in (0, 0.01]",
         )?;
+        check(
+            "trim.thrust_target",
+            self.thrust_target,
+            self.thrust_target.abs() <= MAX_THRUST_TARGET,
+            "must lie within ±2452500 N",
+        )?;
         if !(1..=MAX_BLADES).contains(&self.blades) {
             return Err(ModelError(format!(
                 "rotor.blades = {}: must lie in 1..={MAX_BLADES}",
                 self.blades
             )));
+        }
+        if self.model == AeroModel::Paper && self.trim != TrimMode::None {
+            return Err(ModelError(
+                "trim.mode = thrust_and_moments: the trim needs the blade-element response; \
+                 choose aero.model = auto or blade_element"
+                    .into(),
+            ));
         }
         if self.model == AeroModel::Paper
             && self.root == RootKind::Hinged
@@ -204,6 +241,8 @@ impl FlightParameters {
             Some("rotor.clockwise")
         } else if self.elastic_twist {
             Some("aero.elastic_twist")
+        } else if self.trim != d.trim {
+            Some("trim.mode")
         } else {
             None
         }

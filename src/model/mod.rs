@@ -12,10 +12,11 @@ pub mod input;
 mod parameters;
 mod rotor;
 pub mod states;
+mod trim;
 pub mod variables;
 
 pub use dynamics::Dynamics;
-pub use flight::{AeroModel, FlightParameters, InflowKind, RootKind};
+pub use flight::{AeroModel, FlightParameters, InflowKind, RootKind, TrimMode};
 pub use input::{Input, Inputs, N_INPUTS};
 pub use parameters::{Parameters, PitchMode, disk_loading_lift};
 pub use states::{DynamicState, Slot};
@@ -58,6 +59,9 @@ pub struct Derived {
     pub pitch_trim: f64,
     /// Hover inflow u_p of Eq. 24, m/s.
     pub inflow_hover: f64,
+    /// The trimmed controls (θ₀, θ_1c, θ_1s) added to the pitch inputs, rad (0 unless
+    /// `trim.mode = thrust_and_moments`; [`trim`]).
+    pub trim: [f64; 3],
 }
 
 /// Why a model could not be built or advanced; names the variable and its value.
@@ -248,6 +252,9 @@ impl Model {
             model.check_response_takes(&inputs, &Inputs::ZERO)?;
             model.apply_inputs();
         }
+        if model.trims() {
+            model.trim_rotor(true)?;
+        }
         Ok(model)
     }
 
@@ -314,6 +321,13 @@ impl Model {
     /// inputs).
     fn apply_inputs(&mut self) {
         let (mut inputs, mut rates) = (self.inputs, self.input_rates);
+        // The trimmed controls are added to the pitch inputs (zero without trim).
+        for (i, c) in [Input::Collective, Input::CyclicCos, Input::CyclicSin]
+            .into_iter()
+            .zip(self.derived.trim)
+        {
+            inputs[i] += c;
+        }
         if let Some(d) = &self.inflow {
             // The inflow is the rotor's state, held over a stage (not an input's rate).
             inputs = crate::flight::rotor::with_inflow(inputs, d.nu);
@@ -402,6 +416,7 @@ impl Model {
             lag: nth(ModeKind::Lag),
             pitch_trim,
             inflow_hover,
+            trim: [0.0; 3],
         };
         Ok((derived, fe, modes))
     }
@@ -564,6 +579,18 @@ impl Model {
     /// Change the rotor speed at a communication point: everything that depends on Ω is
     /// re-derived; on error the model is left unchanged.
     pub fn set_omega(&mut self, omega: f64) -> Result<(), ModelError> {
+        if self.trims() {
+            // The trim is solved again at the new speed (the blades keep their state); on
+            // error the model is put back.
+            let backup = self.clone();
+            return self
+                .set_omega_untrimmed(omega)
+                .and_then(|()| self.trim_rotor(false).inspect_err(|_| *self = backup));
+        }
+        self.set_omega_untrimmed(omega)
+    }
+
+    fn set_omega_untrimmed(&mut self, omega: f64) -> Result<(), ModelError> {
         let mut params = self.params.clone();
         params.omega = omega;
         params.validate()?;
@@ -686,7 +713,7 @@ impl Model {
     /// cache is filled in place, not moved).
     pub fn outputs_into(&self, out: &mut Outputs) {
         self.rotor_outputs_into(out);
-        out.pitch = self.base_pitch() + self.inputs[Input::Collective];
+        out.pitch = self.base_pitch() + self.inputs[Input::Collective] + self.derived.trim[0];
     }
 
     /// The `order`-th time derivative of the outputs at the current time, the inputs moving

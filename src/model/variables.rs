@@ -14,6 +14,7 @@ use std::sync::OnceLock;
 mod flight;
 mod paper;
 mod rotor;
+mod trim;
 
 /// Largest `solver.modes`; `modes.frequency[1..MAX_MODES]` are declared.
 pub const MAX_MODES: usize = 40;
@@ -129,7 +130,7 @@ pub static PROPERTY_SAMPLING: EnumType = EnumType {
 };
 
 /// Every enumeration type, for `TypeDefinitions`.
-pub static ENUM_TYPES: [&EnumType; 8] = [
+pub static ENUM_TYPES: [&EnumType; 9] = [
     &SECTION_SOURCE,
     &TORSION_MODEL,
     &PITCH_MODE,
@@ -138,6 +139,7 @@ pub static ENUM_TYPES: [&EnumType; 8] = [
     &flight::AERO_MODEL,
     &flight::BLADE_ROOT,
     &flight::INFLOW,
+    &trim::TRIM_MODE,
 ];
 
 /// How a variable is read and written.
@@ -593,6 +595,7 @@ pub fn variables() -> &'static [Variable] {
         blade_variables(&mut t);
         flight::variables(&mut t);
         rotor::variables(&mut t);
+        trim::variables(&mut t);
         Box::leak(t.rows.into_boxed_slice())
     })
 }

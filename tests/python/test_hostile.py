@@ -584,6 +584,8 @@ OUT_OF_RANGE = {
     **{f"hub.angular_acceleration[{i}]": 2000.0 for i in (1, 2, 3)},
     **{f"hub.gravity[{i}]": 1000.0 for i in (1, 2, 3)},
     **{f"inflow.nu[{i}]": 2.0 for i in (1, 2, 3)},
+    # The trim (issue 13).
+    "trim.thrust_target": 3e6,
 }
 DIRECT = {"section.direct.EI", "section.direct.GJ", "section.direct.mass",
           "section.direct.polar_inertia"}

@@ -57,7 +57,11 @@ pub static INFLOW: EnumType = EnumType {
     ],
 };
 
-fn enum_setter<T>(name: &'static str, from: fn(i32) -> Option<T>, v: i32) -> Result<T, String> {
+pub(super) fn enum_setter<T>(
+    name: &'static str,
+    from: fn(i32) -> Option<T>,
+    v: i32,
+) -> Result<T, String> {
     from(v).ok_or_else(|| format!("{name} = {v}: not one of the enumeration's values"))
 }
 

@@ -1,0 +1,374 @@
+//! Rotor trim (issue 13 §4): the collective and cyclic pitch (θ₀, θ_1c, θ_1s) that give a
+//! target thrust and zero mean hub roll and pitch moments at a flight condition, with the
+//! blades on their periodic orbit.
+//!
+//! **Method** (ours, in the manner of the "periodic shooting" trim of comprehensive codes —
+//! Peters & Izadpanah, *Helicopter trim by periodic shooting with Newton–Raphson iteration*,
+//! Vertica 1981; Johnson, *Rotorcraft Aeromechanics*, 2013, §16.3): one blade's modal state
+//! y₀ at t₀ and the controls are the unknowns of
+//!
+//! ```text
+//! Φ_T(y₀; θ) − y₀ = 0                          (the revolution map: a periodic orbit)
+//! N ⟨F_z⟩ − T* = 0,  N ⟨M_x⟩ = 0,  N ⟨M_y⟩ = 0   (revolution means, hub frame)
+//! ```
+//!
+//! solved by Newton's method with a difference Jacobian ([`crate::numeric::newton`]). With
+//! N identical blades on a periodic orbit, blade k is blade 1 a time kT/N later, so the
+//! rotor's mean hub loads are N times blade 1's means, and blade k's state at t₀ is blade 1's
+//! orbit at t₀ + kT/N. Under Pitt–Peters inflow the three inflow states join the unknowns
+//! with their steady equations, V L⁻¹ ν = C̄ for the revolution-mean loading C̄ (the N/rev
+//! ripple of the inflow under the blades' passage is left out — small for N ≥ 3, stated).
+//!
+//! The revolution is integrated by Lawson's RK4 ([`Lawson4`]) in a fixed number of equal
+//! steps (a smooth map for the difference Jacobian: no adaptive step count to switch under a
+//! perturbation), a multiple of N so that the blades' states fall on step ends: at most
+//! [`TRIM_AZIMUTH_STEP`], doubled at the first guess until halving the steps changes the
+//! revolution's end state by less than `solver.tolerance` of its size; the means are the trapezoidal rule over the steps, spectrally
+//! accurate for a periodic signal.
+
+use super::FlightResponse;
+use super::inflow::glauert;
+use super::pitt_peters::rate;
+use super::rotor::{condition, with_inflow};
+use crate::model::{Input, Inputs};
+use crate::numeric::lawson::Lawson4;
+use crate::numeric::newton::{self, Failure};
+use crate::response::ResponseError;
+use std::f64::consts::{PI, TAU};
+
+/// Largest azimuth of one trim integration step, rad (ours: 1.25°. Measured on the default
+/// blade, four blades at μ = 0.1…0.3: the model's own adaptive stepping, started on the
+/// trimmed orbit, holds the mean thrust to 4–6e-8 of the target and the mean hub moments to
+/// 4e-9 of T·R; at 2.5° the thrust was off by 5e-7, as fourth order predicts.)
+pub const TRIM_AZIMUTH_STEP: f64 = 1.25 * PI / 180.0;
+
+/// Most integration steps of one revolution (ours: 2¹⁶, 0.0055° each).
+const MAX_STEPS: usize = 1 << 16;
+
+/// Largest change of a control in one Newton step, rad (ours: keeps the iteration in the
+/// linear range of the lift).
+const MAX_CONTROL_STEP: f64 = 0.05;
+
+/// Largest change of an inflow state in one Newton step (ours).
+const MAX_INFLOW_STEP: f64 = 0.02;
+
+/// Newton steps before the trim is declared not found.
+const MAX_ITERATIONS: usize = 40;
+
+/// Scaled residual at convergence (relative to T*, T*·R and the orbit's size).
+const TOLERANCE: f64 = 1e-10;
+
+/// What blade 1 contributes at one instant: the shaft-direction root force (thrust, N), the
+/// hub-frame moment's x and y components (roll, pitch, N m), and the aerodynamic normal load
+/// ∫ F_n dr and its moment ∫ r F_n dr (Pitt–Peters' forcing).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Sample {
+    pub thrust: f64,
+    pub roll: f64,
+    pub pitch: f64,
+    pub lift: f64,
+    pub lift_moment: f64,
+}
+
+/// The trim asked for.
+#[derive(Debug, Clone, Copy)]
+pub struct Problem {
+    /// Target rotor thrust T*, N.
+    pub thrust: f64,
+    /// Number of blades N.
+    pub blades: usize,
+    /// The time the trimmed state is for, s.
+    pub t0: f64,
+    /// The inflow is Pitt–Peters' (its steady states join the unknowns).
+    pub pitt_peters: bool,
+    /// Largest |collective| and |cyclic| (base pitch, inputs and controls together) the
+    /// lift model holds, rad; an iterate past it ends the trim with an error naming it.
+    pub pitch_limit: f64,
+    /// How the limit is stated in that error.
+    pub pitch_range: &'static str,
+}
+
+/// A trimmed rotor.
+#[derive(Debug, Clone)]
+pub struct Trim {
+    /// (θ₀, θ_1c, θ_1s) added to the inputs `rotor.collective`, `rotor.cyclic_cos`,
+    /// `rotor.cyclic_sin`, rad.
+    pub controls: [f64; 3],
+    /// The steady Pitt–Peters state (ν0, νs, νc); zero without dynamic inflow.
+    pub nu: [f64; 3],
+    /// Blade k's modal state (interleaved) at t₀, k = 0…N−1.
+    pub states: Vec<Vec<f64>>,
+    /// The rotor's mean thrust, roll and pitch moment at the solution, N and N m.
+    pub loads: [f64; 3],
+    /// Newton steps and Jacobians it took.
+    pub iterations: usize,
+    pub jacobians: usize,
+}
+
+/// Revolution means of blade 1's samples; `lift_sin`, `lift_cos` are ⟨sin ψ ∫ r F_n dr⟩ and
+/// ⟨cos ψ ∫ r F_n dr⟩.
+#[derive(Debug, Clone, Copy, Default)]
+struct Means {
+    thrust: f64,
+    roll: f64,
+    pitch: f64,
+    lift: f64,
+    lift_sin: f64,
+    lift_cos: f64,
+}
+
+/// One revolution of blade 1 from t₀ in equal Lawson RK4 steps, inputs held.
+struct Revolution<'a, M> {
+    blade: FlightResponse,
+    measure: &'a M,
+    steps: usize,
+    blades: usize,
+    t0: f64,
+    period: f64,
+}
+
+impl<M: Fn(&FlightResponse, f64) -> Sample> Revolution<'_, M> {
+    /// From y₀ under `inputs`: the state at t₀ + T, the means, and (when asked) the states at
+    /// t₀ + kT/N, k = 0…N−1.
+    fn run(
+        &mut self,
+        y0: &[f64],
+        inputs: Inputs,
+        mut record: Option<&mut Vec<Vec<f64>>>,
+    ) -> Result<(Vec<f64>, Means), ResponseError> {
+        let h = self.period / self.steps as f64;
+        let per_blade = self.steps / self.blades;
+        let setup = self.blade.setup();
+        let mut stepper = Lawson4::new(self.blade.frequencies().to_vec(), setup.damping_ratio);
+        self.blade.set_inputs(inputs, Inputs::ZERO);
+        let mut y = y0.to_vec();
+        let mut m = Means::default();
+        for j in 0..self.steps {
+            let t = self.t0 + j as f64 * h;
+            if let Some(r) = record.as_deref_mut()
+                && j % per_blade == 0
+            {
+                r.push(y.clone());
+            }
+            self.blade.set_y(&y);
+            let s = (self.measure)(&self.blade, t);
+            let (sp, cp) = self.blade.azimuth(t).sin_cos();
+            m.thrust += s.thrust;
+            m.roll += s.roll;
+            m.pitch += s.pitch;
+            m.lift += s.lift;
+            m.lift_sin += sp * s.lift_moment;
+            m.lift_cos += cp * s.lift_moment;
+            let blade = &self.blade;
+            let mut force = |tau: f64, y: &[f64], f: &mut [f64]| {
+                blade.forces(tau, y, &inputs, f, None);
+            };
+            stepper.step(t, h, &mut y, &mut force);
+            if !y.iter().all(|v| v.is_finite()) {
+                return Err(ResponseError(format!(
+                    "trim: the blade's response diverged within a revolution at t = {t} s \
+                     under the pitch inputs {:.4}, {:.4}, {:.4} rad (collective, cosine, sine)",
+                    inputs[Input::Collective],
+                    inputs[Input::CyclicCos],
+                    inputs[Input::CyclicSin]
+                )));
+            }
+        }
+        let k = 1.0 / self.steps as f64;
+        for v in [
+            &mut m.thrust,
+            &mut m.roll,
+            &mut m.pitch,
+            &mut m.lift,
+            &mut m.lift_sin,
+            &mut m.lift_cos,
+        ] {
+            *v *= k;
+        }
+        Ok((y, m))
+    }
+}
+
+/// Solve the trim of `p` for the rotor of blade 1 `blade` (its current state the first
+/// guess, its inputs the flight condition and what the controls are added to); `measure`
+/// reports blade 1's [`Sample`] at its state and a time.
+pub fn solve<M: Fn(&FlightResponse, f64) -> Sample>(
+    blade: &FlightResponse,
+    p: &Problem,
+    measure: &M,
+) -> Result<Trim, ResponseError> {
+    let setup = blade.setup();
+    let omega = setup.omega;
+    if omega.is_nan() || omega <= 0.0 {
+        return Err(ResponseError(format!(
+            "trim.mode = thrust_and_moments: rotor.omega = {omega} rad/s; a rotor at rest has \
+             no trim"
+        )));
+    }
+    let (base, _) = blade.inputs_and_rates();
+    let nb = p.blades.max(1);
+    let period = TAU / omega;
+    let steps = nb * ((TAU / TRIM_AZIMUTH_STEP).ceil() as usize).div_ceil(nb);
+    let mut rev = Revolution {
+        blade: blade.clone(),
+        measure,
+        steps,
+        blades: nb,
+        t0: p.t0,
+        period,
+    };
+    let radius = blade.radius();
+    let omega_r = omega * radius;
+    let q = setup.strip.rho * PI * radius * radius * omega_r * omega_r;
+    let t_ref = p.thrust.abs().max(1.0);
+    let m_ref = t_ref * radius;
+    let ct_ref = if q > 0.0 { t_ref / q } else { 1.0 };
+    let n_y = blade.y().len();
+    let nb_f = nb as f64;
+    // The first guess: the flight condition's Glauert inflow at the target thrust, and the
+    // blade's orbit settled for one revolution (its size scales the periodicity residual).
+    let mut nu0 = [0.0; 3];
+    if p.pitt_peters && q > 0.0 {
+        let [vx, vy, vz] = base.vec3(Input::HubVelocityX);
+        let vh = (p.thrust.abs() / (2.0 * setup.strip.rho * PI * radius * radius)).sqrt();
+        nu0[0] = glauert(vh, (vx * vx + vy * vy).sqrt(), -vz) / omega_r;
+    }
+    let inputs_of = |z: &[f64]| {
+        let mut i = base;
+        i[Input::Collective] += z[n_y];
+        i[Input::CyclicCos] += z[n_y + 1];
+        i[Input::CyclicSin] += z[n_y + 2];
+        if p.pitt_peters {
+            i = with_inflow(i, [z[n_y + 3], z[n_y + 4], z[n_y + 5]]);
+        }
+        i
+    };
+    let mut z0 = blade.y().to_vec();
+    z0.extend([0.0; 3]);
+    if p.pitt_peters {
+        z0.extend(nu0);
+    }
+    let (settled, _) = rev.run(blade.y(), inputs_of(&z0), None)?;
+    // The step count: doubled until a revolution's end state agrees with the one of twice
+    // the steps to `solver.tolerance` of the state's size (explicitly integrated aerodynamic
+    // damping of stiff modes needs short steps; a fixed count keeps the map smooth).
+    loop {
+        let (coarse, _) = rev.run(&settled, inputs_of(&z0), None)?;
+        rev.steps *= 2;
+        let fine = rev.run(&settled, inputs_of(&z0), None);
+        rev.steps /= 2;
+        let (fine, _) = fine?;
+        let size = fine.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        let diff = fine
+            .iter()
+            .zip(&coarse)
+            .fold(0.0f64, |a, (u, v)| a.max((u - v).abs()));
+        if diff <= setup.tolerance * size {
+            break;
+        }
+        if rev.steps >= MAX_STEPS {
+            return Err(ResponseError(format!(
+                "trim: a revolution in {} steps still changes by {:.3e} of the state when the \
+                 steps are halved (solver.tolerance = {}): the response is too stiff to trim",
+                rev.steps,
+                diff / size.max(f64::MIN_POSITIVE),
+                setup.tolerance
+            )));
+        }
+        rev.steps *= 2;
+    }
+    z0[..n_y].copy_from_slice(&settled);
+    let y_ref = settled.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(1e-9);
+    let residual = |rev: &mut Revolution<'_, M>, z: &[f64]| -> Result<Vec<f64>, ResponseError> {
+        let inputs = inputs_of(z);
+        let collective = setup.base_pitch + inputs[Input::Collective];
+        let cyclic = inputs[Input::CyclicCos].hypot(inputs[Input::CyclicSin]);
+        if collective.abs() > p.pitch_limit || cyclic > p.pitch_limit {
+            return Err(ResponseError(format!(
+                "trim.thrust_target = {} N: no trim within the lift model's range: the \
+                 iteration reached a collective pitch of {collective:.3} rad and a cyclic of \
+                 {cyclic:.3} rad, beyond {} (a smaller target, or an aero.airfoil_table with \
+                 stall)",
+                p.thrust, p.pitch_range
+            )));
+        }
+        let (y1, m) = rev.run(&z[..n_y], inputs, None)?;
+        let mut r: Vec<f64> = y1.iter().zip(z).map(|(a, b)| (a - b) / y_ref).collect();
+        r.push((nb_f * m.thrust - p.thrust) / t_ref);
+        r.push(nb_f * m.roll / m_ref);
+        r.push(nb_f * m.pitch / m_ref);
+        if p.pitt_peters {
+            let nu = [z[n_y + 3], z[n_y + 4], z[n_y + 5]];
+            let c = if q > 0.0 {
+                [
+                    nb_f * m.lift / q,
+                    nb_f * m.lift_sin / (q * radius),
+                    nb_f * m.lift_cos / (q * radius),
+                ]
+            } else {
+                [0.0; 3]
+            };
+            let d = rate(nu, c, condition(&inputs, omega_r));
+            r.extend(d.map(|v| v / ct_ref));
+        }
+        Ok(r)
+    };
+    let unknowns = z0.len();
+    let mut increments = vec![1e-7 * y_ref; n_y];
+    let mut max_step = vec![f64::INFINITY; n_y];
+    increments.extend([1e-6; 3]);
+    max_step.extend([MAX_CONTROL_STEP; 3]);
+    if p.pitt_peters {
+        increments.extend([1e-6; 3]);
+        max_step.extend([MAX_INFLOW_STEP; 3]);
+    }
+    debug_assert_eq!(increments.len(), unknowns);
+    let opts = newton::Options {
+        increments,
+        max_step,
+        tolerance: TOLERANCE,
+        max_iterations: MAX_ITERATIONS,
+        refresh: 0.5,
+    };
+    let solution = newton::solve(|z| residual(&mut rev, z), &z0, &opts);
+    let s = match solution {
+        Ok(s) => s,
+        Err(Failure::Evaluation(e)) => return Err(e),
+        Err(Failure::Singular(s)) | Err(Failure::NotConverged(s)) => {
+            let r = &s.residual;
+            return Err(ResponseError(format!(
+                "trim.thrust_target = {} N: no trim found after {} Newton steps (controls \
+                 {:.4}, {:.4}, {:.4} rad; thrust off by {:.3e} of the target, mean hub moments \
+                 {:.3e}, {:.3e} of thrust x radius, orbit off periodic by {:.3e} of its \
+                 size): the rotor cannot carry this thrust with zero hub moments at this \
+                 flight condition",
+                p.thrust,
+                s.iterations,
+                s.z[n_y],
+                s.z[n_y + 1],
+                s.z[n_y + 2],
+                r[n_y],
+                r[n_y + 1],
+                r[n_y + 2],
+                r[..n_y].iter().fold(0.0f64, |a, v| a.max(v.abs()))
+            )));
+        }
+    };
+    let z = &s.z;
+    let inputs = inputs_of(z);
+    let mut states = Vec::with_capacity(nb);
+    let (_, m) = rev.run(&z[..n_y], inputs, Some(&mut states))?;
+    let nu = if p.pitt_peters {
+        [z[n_y + 3], z[n_y + 4], z[n_y + 5]]
+    } else {
+        [0.0; 3]
+    };
+    Ok(Trim {
+        controls: [z[n_y], z[n_y + 1], z[n_y + 2]],
+        nu,
+        states,
+        loads: [nb_f * m.thrust, nb_f * m.roll, nb_f * m.pitch],
+        iterations: s.iterations,
+        jacobians: s.jacobians,
+    })
+}

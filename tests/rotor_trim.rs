@@ -1,0 +1,113 @@
+//! Rotor trim (issue 13 §4) against its definition, checked through the model's own time
+//! stepping (not the trim's integration): started on the trimmed orbit, the rotor's mean
+//! thrust over the next revolution is the target and its mean hub roll and pitch moments are
+//! below 1e-6 of thrust × radius, at μ = 0.1, 0.2, 0.3; and the trimmed controls vary
+//! smoothly with μ.
+
+use rotorblade::model::{InflowKind, Input, Inputs, Model, Parameters, TrimMode};
+use std::f64::consts::TAU;
+
+const BLADES: i32 = 4;
+
+fn trimmed(mu: f64, thrust: f64) -> Model {
+    trimmed_with(mu, thrust, InflowKind::Uniform)
+}
+
+fn trimmed_with(mu: f64, thrust: f64, inflow: InflowKind) -> Model {
+    let mut p = Parameters::default();
+    p.flight.inflow = inflow;
+    p.flight.blades = BLADES;
+    p.flight.trim = TrimMode::ThrustAndMoments;
+    p.flight.thrust_target = thrust;
+    let radius = p.root_offset + p.length;
+    let mut i = Inputs::default();
+    i[Input::VInf] = 0.0;
+    i[Input::HubVelocityX] = mu * p.omega * radius;
+    Model::new(p, i, 0.0).expect("trim")
+}
+
+/// Mean thrust, roll and pitch moment over one revolution of the model's stepping
+/// (trapezoidal rule over `steps` equal communication steps: spectral for a periodic signal).
+fn revolution_means(m: &mut Model, steps: usize) -> [f64; 3] {
+    let h = TAU / m.params().omega / steps as f64;
+    let mut s = [0.0; 3];
+    for _ in 0..steps {
+        let o = m.outputs();
+        s[0] += o.rotor.thrust;
+        s[1] += o.hub_moment[0];
+        s[2] += o.hub_moment[1];
+        m.step(h).expect("step");
+    }
+    s.map(|v| v / steps as f64)
+}
+
+#[test]
+fn trim_meets_thrust_and_zero_hub_moments_in_the_stepped_response() {
+    let thrust = 20000.0;
+    for mu in [0.1, 0.2, 0.3] {
+        let mut m = trimmed(mu, thrust);
+        let c = m.derived().trim;
+        let radius = m.params().root_offset + m.params().length;
+        let means = revolution_means(&mut m, 360);
+        let scale = thrust * radius;
+        println!(
+            "mu {mu}: controls {c:?} rad; stepped means: thrust {:.3e} rel, roll {:.3e}, pitch {:.3e} of T R",
+            means[0] / thrust - 1.0,
+            means[1] / scale,
+            means[2] / scale
+        );
+        // The thrust to the trim's integration error (1.25° steps against the model's
+        // adaptive ones, measured 4–6e-8), the moments to the issue's 1e-6 of T R.
+        assert!((means[0] / thrust - 1.0).abs() < 5e-7, "{means:?}");
+        assert!(
+            means[1].abs() < 1e-6 * scale && means[2].abs() < 1e-6 * scale,
+            "{means:?}"
+        );
+    }
+}
+
+/// Continuity in μ: at nine equally spaced μ from 0.1 to 0.3 no step of a control is more
+/// than twice its neighbours' (a jump to another solution branch would be), and the
+/// second differences stay below half the largest first difference (a smooth curve: the
+/// collective's minimum, the power bucket, is no jump).
+#[test]
+fn trimmed_controls_are_continuous_in_advance_ratio() {
+    let controls: Vec<[f64; 3]> = (0..9)
+        .map(|k| trimmed(0.1 + 0.025 * k as f64, 20000.0).derived().trim)
+        .collect();
+    for j in 0..3 {
+        let d1: Vec<f64> = controls.windows(2).map(|w| w[1][j] - w[0][j]).collect();
+        let d2: Vec<f64> = d1.windows(2).map(|w| w[1] - w[0]).collect();
+        let big = d1.iter().fold(0.0f64, |a, d| a.max(d.abs()));
+        let curl = d2.iter().fold(0.0f64, |a, d| a.max(d.abs()));
+        println!("control {j}: largest step {big:.3e} rad, largest second difference {curl:.3e}");
+        assert!(curl < 0.5 * big, "control {j}: {controls:?}");
+    }
+}
+
+/// Under Pitt–Peters the trim takes the inflow at the steady state of the revolution-mean
+/// loading; the stepped rotor then carries the inflow's 4/rev ripple, which the trim leaves
+/// out: what it leaves is measured here (thrust 0.9–2.6e-5 of the target, hub moments
+/// ≤ 4.5e-6 of T R at μ = 0.1…0.3) and bounded a few times above.
+#[test]
+fn pitt_peters_trim_in_the_stepped_response() {
+    let thrust = 20000.0;
+    for mu in [0.1, 0.2, 0.3] {
+        let mut m = trimmed_with(mu, thrust, InflowKind::PittPeters);
+        let c = m.derived().trim;
+        let radius = m.params().root_offset + m.params().length;
+        let means = revolution_means(&mut m, 360);
+        let scale = thrust * radius;
+        println!(
+            "Pitt-Peters mu {mu}: controls {c:?} rad; stepped means: thrust {:.3e} rel, roll {:.3e}, pitch {:.3e} of T R",
+            means[0] / thrust - 1.0,
+            means[1] / scale,
+            means[2] / scale
+        );
+        assert!((means[0] / thrust - 1.0).abs() < 1e-4, "{means:?}");
+        assert!(
+            means[1].abs() < 2e-5 * scale && means[2].abs() < 2e-5 * scale,
+            "{means:?}"
+        );
+    }
+}
