@@ -13,6 +13,7 @@
 //! are not reported, for N < 3 the cyclic pair is not independent of the collective
 //! (N = 1: β₀ = β₁, the cyclics are 2β₁ cos ψ₁, 2β₁ sin ψ₁ as the sums say).
 
+use nalgebra::DMatrix;
 use std::f64::consts::TAU;
 
 /// Azimuth of blade `k` (0-based) of `n` when blade 0 is at ψ.
@@ -56,6 +57,66 @@ pub fn blade_values(m: [f64; 4], sc: &[(f64, f64)]) -> Vec<f64> {
         .collect()
 }
 
+/// The complete multiblade transform of N blades, for linear models (Bir, *Multi-blade
+/// coordinate transformation and its application to wind turbine analysis*, AIAA
+/// 2008-1300, eqs. 5–13 — OpenFAST's MBC3): the blade values are β = T m with the N
+/// coordinates m = (collective, cos 1ψ, sin 1ψ, …, cos nψ, sin nψ, differential (even N)),
+/// n = ⌊(N−1)/2⌋, Tₖⱼ the basis function j at blade k's azimuth ψₖ:
+/// 1, cos jψₖ, sin jψₖ, (−1)ᵏ (k counted from 1). T is square and invertible for every N;
+/// for N = 3, 4 its inverse is [`coordinates`]. `dt`, `ddt` are dT/dψ and d²T/dψ².
+#[derive(Debug, Clone)]
+pub struct Basis {
+    /// T, N × N.
+    pub t: DMatrix<f64>,
+    /// dT/dψ.
+    pub dt: DMatrix<f64>,
+    /// d²T/dψ².
+    pub ddt: DMatrix<f64>,
+    /// The coordinates' names, in column order: `collective`, `cos1`, `sin1`, …,
+    /// `differential`.
+    pub names: Vec<String>,
+}
+
+impl Basis {
+    /// The basis at blade 1's azimuth `psi` for `n` blades.
+    pub fn at(psi: f64, n: usize) -> Basis {
+        let harmonics = (n.max(1) - 1) / 2;
+        let mut names = vec!["collective".to_string()];
+        for h in 1..=harmonics {
+            names.push(format!("cos{h}"));
+            names.push(format!("sin{h}"));
+        }
+        let even = n >= 2 && n.is_multiple_of(2);
+        if even {
+            names.push("differential".into());
+        }
+        let (mut t, mut dt, mut ddt) = (
+            DMatrix::zeros(n, n),
+            DMatrix::zeros(n, n),
+            DMatrix::zeros(n, n),
+        );
+        for k in 0..n {
+            let pk = blade_azimuth(psi, k, n);
+            t[(k, 0)] = 1.0;
+            for h in 1..=harmonics {
+                let hf = h as f64;
+                let (s, c) = (hf * pk).sin_cos();
+                let (jc, js) = (2 * h - 1, 2 * h);
+                t[(k, jc)] = c;
+                t[(k, js)] = s;
+                dt[(k, jc)] = -hf * s;
+                dt[(k, js)] = hf * c;
+                ddt[(k, jc)] = -hf * hf * c;
+                ddt[(k, js)] = -hf * hf * s;
+            }
+            if even {
+                t[(k, n - 1)] = if k % 2 == 0 { -1.0 } else { 1.0 };
+            }
+        }
+        Basis { t, dt, ddt, names }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -87,6 +148,34 @@ mod tests {
                     assert!((x - y).abs() < 1e-16, "N {n}: {back:?} {v:?}");
                 }
             }
+        }
+    }
+
+    /// The complete basis inverts for every N, agrees with [`coordinates`] for N = 3, 4, and
+    /// its derivatives are T's by central differences.
+    #[test]
+    fn basis_is_complete_and_consistent() {
+        for n in 1..=8 {
+            let psi = 0.7;
+            let b = Basis::at(psi, n);
+            assert_eq!(b.names.len(), n);
+            let inv = b.t.clone().try_inverse().expect("invertible");
+            if n == 3 || n == 4 {
+                let sc = azimuths(psi, n);
+                let v: Vec<f64> = (0..n).map(|k| 0.1 * k as f64 + 0.03).collect();
+                let m = coordinates(&v, &sc);
+                let mi = &inv * nalgebra::DVector::from_vec(v.clone());
+                for j in 0..n {
+                    let want = if j == n - 1 && n == 4 { m[3] } else { m[j] };
+                    assert!((mi[j] - want).abs() < 1e-15, "N {n}: {mi} {m:?}");
+                }
+            }
+            let h = 1e-5;
+            let (p, q) = (Basis::at(psi + h, n), Basis::at(psi - h, n));
+            let d = (&p.t - &q.t) / (2.0 * h);
+            let dd = (&p.t - 2.0 * &b.t + &q.t) / (h * h);
+            assert!((d - &b.dt).amax() < 1e-9, "N {n}");
+            assert!((dd - &b.ddt).amax() < 1e-4, "N {n}");
         }
     }
 }
