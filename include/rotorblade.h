@@ -33,6 +33,15 @@
 // `rb_mode.kind` of a lag (edgewise) bending-governed mode.
 #define RB_MODE_LAG 3
 
+// `rb_linearization_name`'s `kind` of a state.
+#define RB_LINEAR_STATE 0
+
+// `rb_linearization_name`'s `kind` of an input.
+#define RB_LINEAR_INPUT 1
+
+// `rb_linearization_name`'s `kind` of an output.
+#define RB_LINEAR_OUTPUT 2
+
 // Status of every `rb_` call.
 typedef enum rb_status {
   // Success.
@@ -60,6 +69,10 @@ typedef struct rb_config rb_config;
 
 // Opaque time-domain instance: the blade's modal forced response.
 typedef struct rb_instance rb_instance;
+
+// Opaque linear model of `rb_instance_linearize`: A, B, C, D and the names of the states,
+// inputs and outputs; free it with `rb_linearization_free`. Immutable.
+typedef struct rb_linearization rb_linearization;
 
 // Opaque result of `rb_modal_analysis`: the lowest modes of the finite-element model, with
 // their shapes; free it with `rb_modes_free`. Immutable: it may be read from several threads.
@@ -401,6 +414,67 @@ double rb_instance_time(const struct rb_instance *inst);
 // # Safety
 // `inst` NULL or from `rb_instance_new`, freed once.
 void rb_instance_free(struct rb_instance *inst);
+
+// Create a time-domain instance of the configuration at `start_time` (s) with the inputs
+// `names[i]` = `values[i]` (FMI names, e.g. "hub.velocity[1]"; the others at their
+// defaults) at initialization — what `trim.mode` trims at. `n` may be 0 (then `names` and
+// `values` may be NULL): as `rb_instance_new`. On failure `*out` is NULL and
+// `rb_last_error` names the variable and value.
+//
+// # Safety
+// `cfg` from `rb_config_new`; `names` and `values` readable arrays of `n` (NUL-terminated
+// strings; doubles); `out` a writable pointer.
+enum rb_status rb_instance_new_at(const struct rb_config *cfg,
+                                  double start_time,
+                                  const char *const *names,
+                                  const double *values,
+                                  size_t n,
+                                  struct rb_instance **out);
+
+// The instance's linear model in multiblade coordinates at its current state
+// (`samples` = 1) or averaged over `samples` (1…360) azimuths of the next revolution along
+// its own response (the instance does not move); docs/model.md §9. Free `*out` with
+// `rb_linearization_free`.
+//
+// # Safety
+// `inst` from `rb_instance_new`; `out` a writable pointer.
+enum rb_status rb_instance_linearize(const struct rb_instance *inst,
+                                     uint32_t samples,
+                                     struct rb_linearization **out);
+
+// The numbers of states, inputs and outputs, into the non-NULL pointers.
+//
+// # Safety
+// `lin` from `rb_instance_linearize`; each pointer NULL or writable.
+enum rb_status rb_linearization_dims(const struct rb_linearization *lin,
+                                     size_t *n_states,
+                                     size_t *n_inputs,
+                                     size_t *n_outputs);
+
+// Matrix `which` ('A', 'B', 'C' or 'D') in row-major order into `out` of `len` doubles
+// (A: states × states, B: states × inputs, C: outputs × states, D: outputs × inputs); a
+// `len` other than the matrix's size is refused.
+//
+// # Safety
+// `lin` from `rb_instance_linearize`; `out` writable for `len` doubles.
+enum rb_status rb_linearization_matrix(const struct rb_linearization *lin,
+                                       char which,
+                                       double *out,
+                                       size_t len);
+
+// The name of state, input or output `i` (`kind` `RB_LINEAR_STATE`, `_INPUT`, `_OUTPUT`):
+// e.g. "q[1].cos1", "rotor.collective", "hub.moment[2]"; NULL out of range. Valid while
+// `lin` is.
+//
+// # Safety
+// `lin` NULL or from `rb_instance_linearize`.
+const char *rb_linearization_name(const struct rb_linearization *lin, int32_t kind, size_t i);
+
+// Free a linear model (NULL is ignored).
+//
+// # Safety
+// `lin` NULL or from `rb_instance_linearize`, freed once.
+void rb_linearization_free(struct rb_linearization *lin);
 
 #ifdef __cplusplus
 }  // extern "C"

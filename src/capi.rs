@@ -18,7 +18,9 @@ use std::ffi::{CStr, CString, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 mod instance;
+mod linearization;
 pub use instance::*;
+pub use linearization::*;
 
 /// Major version of this header (the library's is `rb_version()`; both follow Cargo.toml).
 pub const RB_VERSION_MAJOR: i32 = 0;

@@ -232,3 +232,101 @@ fn forward_flight_inputs_and_outputs_by_name() {
         rb_config_free(cfg);
     }
 }
+
+/// The linearization calls as a C host makes them: an instance at given inputs (a trimmed
+/// four-blade rotor in forward flight), its linear model's sizes, matrices and names; bad
+/// arguments refused with a named error, never a crash.
+#[test]
+fn linearization_through_the_c_api() {
+    let cfg = rb_config_new();
+    let int = |name: &str, v: i32| {
+        let n = CString::new(name).unwrap();
+        // SAFETY: cfg from rb_config_new; n NUL-terminated.
+        unsafe { rb_config_set_integer(cfg, n.as_ptr(), v) }
+    };
+    assert_eq!(int("rotor.blades", 4), RbStatus::Ok);
+    assert_eq!(int("trim.mode", 2), RbStatus::Ok);
+    assert_eq!(int("solver.modes", 3), RbStatus::Ok);
+    assert_eq!(set_real(cfg, "trim.thrust_target", 16000.0), RbStatus::Ok);
+    let names = [
+        CString::new("hub.velocity[1]").unwrap(),
+        CString::new("aero.V_inf").unwrap(),
+    ];
+    let ptrs: Vec<_> = names.iter().map(|n| n.as_ptr()).collect();
+    let values = [30.0, 0.0];
+    let mut inst = std::ptr::null_mut();
+    let mut lin = std::ptr::null_mut();
+    // SAFETY: as a C host: pointers from the calls above, arrays of the stated lengths.
+    unsafe {
+        let bad = [CString::new("hub.speed").unwrap()];
+        let bad_ptr = [bad[0].as_ptr()];
+        assert_eq!(
+            rb_instance_new_at(cfg, 0.0, bad_ptr.as_ptr(), values.as_ptr(), 1, &mut inst),
+            RbStatus::InvalidArgument
+        );
+        assert!(last_error().contains("hub.speed is not an input"));
+        assert!(inst.is_null());
+        assert_eq!(
+            rb_instance_new_at(cfg, 0.0, std::ptr::null(), values.as_ptr(), 1, &mut inst),
+            RbStatus::InvalidArgument
+        );
+        assert_eq!(
+            rb_instance_new_at(cfg, 0.0, ptrs.as_ptr(), values.as_ptr(), 2, &mut inst),
+            RbStatus::Ok,
+            "{}",
+            last_error()
+        );
+        assert_eq!(
+            rb_instance_linearize(inst, 0, &mut lin),
+            RbStatus::ModelError
+        );
+        assert!(last_error().contains("samples = 0"), "{}", last_error());
+        assert_eq!(
+            rb_instance_linearize(std::ptr::null(), 1, &mut lin),
+            RbStatus::InvalidArgument
+        );
+        assert_eq!(rb_instance_linearize(inst, 4, &mut lin), RbStatus::Ok);
+        let (mut nx, mut nu, mut ny) = (0, 0, 0);
+        assert_eq!(
+            rb_linearization_dims(lin, &mut nx, &mut nu, &mut ny),
+            RbStatus::Ok
+        );
+        assert_eq!((nx, nu, ny), (24, 23, 20));
+        let mut a = vec![0.0; nx * nx];
+        assert_eq!(
+            rb_linearization_matrix(lin, b'A' as _, a.as_mut_ptr(), a.len() - 1),
+            RbStatus::InvalidArgument
+        );
+        assert!(last_error().contains("24 x 24 = 576"), "{}", last_error());
+        assert_eq!(
+            rb_linearization_matrix(lin, b'E' as _, a.as_mut_ptr(), a.len()),
+            RbStatus::InvalidArgument
+        );
+        assert_eq!(
+            rb_linearization_matrix(lin, b'A' as _, a.as_mut_ptr(), a.len()),
+            RbStatus::Ok
+        );
+        assert!(a.iter().all(|v| v.is_finite()) && a.iter().any(|&v| v != 0.0));
+        let name = |k, i| {
+            let p = rb_linearization_name(lin, k, i);
+            (!p.is_null()).then(|| CStr::from_ptr(p).to_str().unwrap().to_owned())
+        };
+        assert_eq!(name(RB_LINEAR_STATE, 0).as_deref(), Some("q[1].collective"));
+        assert_eq!(
+            name(RB_LINEAR_STATE, 12).as_deref(),
+            Some("q_dot[1].collective")
+        );
+        assert_eq!(
+            name(RB_LINEAR_INPUT, 0).as_deref(),
+            Some("rotor.collective")
+        );
+        assert_eq!(name(RB_LINEAR_OUTPUT, 6).as_deref(), Some("rotor.thrust"));
+        assert_eq!(name(RB_LINEAR_OUTPUT, 20), None);
+        assert_eq!(name(7, 0), None);
+        assert!(rb_linearization_name(std::ptr::null(), 0, 0).is_null());
+        rb_linearization_free(lin);
+        rb_linearization_free(std::ptr::null_mut());
+        rb_instance_free(inst);
+        rb_config_free(cfg);
+    }
+}

@@ -8,6 +8,26 @@ pub struct RbInstance {
     model: Model,
 }
 
+impl RbInstance {
+    /// A model of `params` initialized at `inputs`.
+    pub(super) fn at(params: Parameters, inputs: Inputs, start: f64) -> Result<Self, RbStatus> {
+        if !start.is_finite() {
+            return Err(fail(
+                RbStatus::InvalidArgument,
+                format!("start_time = {start} is not finite"),
+            ));
+        }
+        Model::new(params, inputs, start)
+            .map(|model| RbInstance { model })
+            .map_err(|e| fail(RbStatus::ModelError, e.0))
+    }
+
+    /// The model.
+    pub(super) fn model(&self) -> &Model {
+        &self.model
+    }
+}
+
 /// Inputs, held over the next step (SI; see docs/INTERFACE.md). Start from
 /// `rb_inputs_default()`: a zero-initialized struct means V∞ = 0, not the model's 0.5 m/s.
 #[repr(C)]
@@ -108,7 +128,7 @@ unsafe fn instance_mut<'a>(p: *mut RbInstance) -> Result<&'a mut RbInstance, RbS
 }
 
 /// SAFETY: `p` is NULL or from `rb_instance_new`.
-unsafe fn instance_ref<'a>(p: *const RbInstance) -> Result<&'a RbInstance, RbStatus> {
+pub(super) unsafe fn instance_ref<'a>(p: *const RbInstance) -> Result<&'a RbInstance, RbStatus> {
     // SAFETY: the caller's contract.
     unsafe { p.as_ref() }.ok_or_else(|| fail(RbStatus::InvalidArgument, "instance is NULL"))
 }
@@ -136,19 +156,13 @@ pub unsafe extern "C" fn rb_instance_new(
             Ok(c) => c,
             Err(s) => return s,
         };
-        if !start_time.is_finite() {
-            return fail(
-                RbStatus::InvalidArgument,
-                format!("start_time = {start_time} is not finite"),
-            );
-        }
-        match Model::new(cfg.params.clone(), Inputs::default(), start_time) {
-            Ok(model) => {
+        match RbInstance::at(cfg.params.clone(), Inputs::default(), start_time) {
+            Ok(inst) => {
                 // SAFETY: as above.
-                unsafe { *out = Box::into_raw(Box::new(RbInstance { model })) };
+                unsafe { *out = Box::into_raw(Box::new(inst)) };
                 RbStatus::Ok
             }
-            Err(e) => fail(RbStatus::ModelError, e.0),
+            Err(s) => s,
         }
     })
 }

@@ -16,6 +16,15 @@ STOP, STEP = 2.0, 1e-3
 N_STEPS = round(STOP / STEP)
 OUTPUT = "tip.w"
 
+# The whole-rotor case (issue 13): four blades in one instance in forward flight with cyclic,
+# its thrust series over ROTOR_STOP; set as each host sets start values (Integer and Real:
+# libcosim does not read FMI 2 enumerations, so the inflow stays uniform).
+ROTOR = {"rotor.blades": 4, "hub.velocity[1]": 40.0, "rotor.cyclic_sin": -0.02,
+         "aero.V_inf": 0.0}
+ROTOR_OUTPUT = "rotor.thrust"
+ROTOR_STOP = 0.3
+ROTOR_STEPS = round(ROTOR_STOP / STEP)
+
 
 def _vr(fmu, name):
     from fmpy.model_description import read_model_description
@@ -70,6 +79,65 @@ def libcosim(fmu):
 INITIAL = {"aero.inflow_delta": 2.0}  # libcosim_initial's initial value (issue 16, finding 1)
 INITIAL_OUTPUTS = ["rotor.pitch_trim", "aero.lift"]
 INITIAL_STEPS = 50
+
+
+def fmpy_cs_rotor(fmu):
+    import fmpy
+
+    r = fmpy.simulate_fmu(fmu, output=[ROTOR_OUTPUT], output_interval=STEP, step_size=STEP,
+                          stop_time=ROTOR_STOP, start_values=ROTOR)
+    return np.asarray(r["time"]), np.asarray(r[ROTOR_OUTPUT])
+
+
+def libcosim_rotor(fmu):
+    """The rotor case through libcosim: the start values as initial values."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    log_output_level(CosimLogLevel.ERROR)
+    execution = CosimExecution.from_step_size(step_size=round(STEP * 1e9))
+    slave = CosimLocalSlave(fmu_path=os.path.abspath(fmu), instance_name="rotor")
+    index = execution.add_local_slave(local_slave=slave)
+    for name, value in ROTOR.items():
+        if isinstance(value, int):
+            execution.integer_initial_value(index, _vr(fmu, name), value)
+        else:
+            execution.real_initial_value(index, _vr(fmu, name), value)
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer=observer)
+    vr = _vr(fmu, ROTOR_OUTPUT)
+    t, y = [], []
+    for _ in range(ROTOR_STEPS):
+        if not execution.step(1):
+            raise RuntimeError(f"libcosim step failed: {execution.status()}")
+        t.append(execution.status().current_time * 1e-9)
+        y.append(observer.last_real_values(index, [vr])[0])
+    return np.asarray(t), np.asarray(y)
+
+
+def ecos_rotor(fmu):
+    """The rotor case through ecos: the start values as a parameter set."""
+    _load_tbb()
+    from ecospy import EcosSimulation, EcosSimulationStructure
+
+    structure = EcosSimulationStructure()
+    structure.add_model("rotor", os.path.abspath(fmu))
+    structure.add_parameter_set("case", {f"rotor::{k}": v for k, v in ROTOR.items()})
+    sim = EcosSimulation(structure=structure, step_size=STEP)
+    try:
+        sim.init(parameter_set="case")
+        t, y = [sim.get_time()], [sim.get_real(f"rotor::{ROTOR_OUTPUT}")]
+        for _ in range(ROTOR_STEPS):
+            sim.step(1)
+            t.append(sim.get_time())
+            y.append(sim.get_real(f"rotor::{ROTOR_OUTPUT}"))
+        sim.terminate()
+    finally:
+        sim.free()
+        structure.free()
+    return np.asarray(t), np.asarray(y)
 
 
 def libcosim_initial(fmu):
@@ -139,7 +207,8 @@ def c_host(fmi_host, unzipdir):
 
 
 HOSTS = {"fmpy_cs": fmpy_cs, "fmpy_me": fmpy_me, "libcosim": libcosim, "ecos": ecos,
-         "libcosim_initial": libcosim_initial}
+         "libcosim_initial": libcosim_initial, "fmpy_cs_rotor": fmpy_cs_rotor,
+         "libcosim_rotor": libcosim_rotor, "ecos_rotor": ecos_rotor}
 
 
 def run_in_child(host, fmu, out_path, timeout=300):

@@ -143,3 +143,47 @@ def test_readme_example_lines_work_verbatim(fmu_path):
         assert wrote, line
         for path in re.findall(r"(out/\S+\.(?:png|csv))", wrote[-1]):
             assert (ROOT / path).stat().st_size > 0, path
+
+
+def test_linearize_rotor_example_writes_the_multiblade_model(fmu_path, tmp_path):
+    """examples/linearize_rotor.py through the C API: in hover (one azimuth, isotropic rotor)
+    the four-blade model's eigenvalues are the lone blade's (its own run of the example,
+    --blades 1) and those shifted by +-i Omega (Coleman's closed form; the Rust test checks the
+    same on the model), to 1e-9 of the largest; the npz holds A, B, C, D of the stated sizes
+    and names; in forward flight (36 azimuths) A is finite and has no eigenvalue in the right
+    half-plane (the trimmed rotor is stable)."""
+    from fmpy import read_model_description
+
+    def run(*args):
+        out = subprocess.run([sys.executable, str(ROOT / "examples" / "linearize_rotor.py"),
+                              "--fmu", fmu_path, "--modes", "4", "--thrust", "16000", *args],
+                             capture_output=True, text=True, timeout=300)
+        assert out.returncode == 0, out.stderr
+        return out.stdout
+
+    one, four, ff = tmp_path / "one", tmp_path / "four", tmp_path / "ff"
+    run("--blades", "1", "--mu", "0", "--thrust", "4000", "--out", str(one))
+    run("--blades", "4", "--mu", "0", "--out", str(four))
+    text = run("--blades", "4", "--mu", "0.2", "--out", str(ff))
+    assert f"wrote {ff / 'linearization.npz'}" in text
+    a1 = np.load(one / "linearization.npz")["A"]
+    z = np.load(four / "linearization.npz")
+    assert z["A"].shape == (32, 32) and z["B"].shape == (32, 23)
+    assert z["C"].shape == (20, 32) and z["D"].shape == (20, 23)
+    assert list(z["states"][:4]) == ["q[1].collective", "q[1].cos1", "q[1].sin1",
+                                     "q[1].differential"]
+    omega = float(next(v.start for v in read_model_description(fmu_path).modelVariables
+                       if v.name == "rotor.omega"))
+    lam = np.linalg.eigvals(a1)
+    expected = np.concatenate([lam, lam, lam + 1j * omega, lam - 1j * omega])
+    got = list(np.linalg.eigvals(z["A"]))
+    worst = 0.0
+    for e in expected:
+        k = int(np.argmin([abs(g - e) for g in got]))
+        worst = max(worst, abs(got.pop(k) - e))
+    worst /= np.abs(lam).max()
+    print(f"\nC API hover, 4 blades: eigenvalues vs the blade's and +-i Omega: {worst:.1e}")
+    assert worst < 1e-9
+    zf = np.load(ff / "linearization.npz")
+    assert np.isfinite(zf["A"]).all()
+    assert np.linalg.eigvals(zf["A"]).real.max() < 0

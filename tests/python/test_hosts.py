@@ -115,3 +115,30 @@ def test_reload_cycles_do_not_accumulate_memory(fmi_host, fmu_dir):
     fields = out.stdout.split()
     growth_kb = int(fields[fields.index("rss_growth_kb") + 1])
     assert growth_kb < 1024, out.stdout
+
+
+@pytest.fixture(scope="module")
+def rotor_reference(fmu_path):
+    t, y = hosts.fmpy_cs_rotor(fmu_path)
+    assert len(t) == hosts.ROTOR_STEPS + 1
+    # The four blades are in the series: one blade alone carries about a quarter of it.
+    r1 = fmpy.simulate_fmu(fmu_path, output=[hosts.ROTOR_OUTPUT], output_interval=hosts.STEP,
+                           step_size=hosts.STEP, stop_time=hosts.ROTOR_STOP,
+                           start_values={**hosts.ROTOR, "rotor.blades": 1})
+    assert np.abs(y).mean() > 3.0 * np.abs(r1[hosts.ROTOR_OUTPUT]).mean()
+    return t, y
+
+
+@pytest.mark.parametrize("host", ["libcosim", "ecos"])
+def test_cosimulation_host_agrees_with_fmpy_on_the_four_blade_rotor(host, fmu_path,
+                                                                    rotor_reference, tmp_path):
+    """Issue 13's acceptance: the whole rotor (rotor.blades = 4 in one instance, forward
+    flight with cyclic) in libcosim and ecos agrees with fmpy on rotor.thrust to 1e-9 of its
+    peak (measured 6e-16, 8e-16)."""
+    t, y = hosts.run_in_child(f"{host}_rotor", fmu_path, str(tmp_path / f"{host}.npz"))
+    t_ref, y_ref = rotor_reference
+    k = np.rint(np.asarray(t) / hosts.STEP).astype(int)
+    assert k[-1] == hosts.ROTOR_STEPS
+    worst = float(np.abs(y - y_ref[k]).max() / np.abs(y_ref).max())
+    print(f"\n{host}, four-blade rotor: {worst:.1e} of the peak thrust")
+    assert worst <= CS_AGREEMENT

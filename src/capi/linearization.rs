@@ -1,0 +1,241 @@
+//! The C API's linear rotor model (`rb_instance_new_at`, `rb_instance_linearize`,
+//! `rb_linearization_*`): an instance initialized at given inputs (the flight condition a
+//! trim is solved at) and its linearization in multiblade coordinates
+//! ([`crate::model::linearize`]).
+
+use super::instance::instance_ref;
+use super::*;
+use crate::model::linearize::Linearization;
+
+/// Opaque linear model of `rb_instance_linearize`: A, B, C, D and the names of the states,
+/// inputs and outputs; free it with `rb_linearization_free`. Immutable.
+pub struct RbLinearization {
+    lin: Linearization,
+    names: [Vec<CString>; 3],
+}
+
+/// `rb_linearization_name`'s `kind` of a state.
+pub const RB_LINEAR_STATE: i32 = 0;
+/// `rb_linearization_name`'s `kind` of an input.
+pub const RB_LINEAR_INPUT: i32 = 1;
+/// `rb_linearization_name`'s `kind` of an output.
+pub const RB_LINEAR_OUTPUT: i32 = 2;
+
+/// Create a time-domain instance of the configuration at `start_time` (s) with the inputs
+/// `names[i]` = `values[i]` (FMI names, e.g. "hub.velocity[1]"; the others at their
+/// defaults) at initialization — what `trim.mode` trims at. `n` may be 0 (then `names` and
+/// `values` may be NULL): as `rb_instance_new`. On failure `*out` is NULL and
+/// `rb_last_error` names the variable and value.
+///
+/// # Safety
+/// `cfg` from `rb_config_new`; `names` and `values` readable arrays of `n` (NUL-terminated
+/// strings; doubles); `out` a writable pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rb_instance_new_at(
+    cfg: *const RbConfig,
+    start_time: f64,
+    names: *const *const c_char,
+    values: *const f64,
+    n: usize,
+    out: *mut *mut RbInstance,
+) -> RbStatus {
+    guarded(|| {
+        if out.is_null() {
+            return fail(RbStatus::InvalidArgument, "out is NULL");
+        }
+        // SAFETY: checked non-null; the caller's out parameter.
+        unsafe { *out = std::ptr::null_mut() };
+        // SAFETY: the caller's contract.
+        let cfg = match unsafe { config(cfg) } {
+            Ok(c) => c,
+            Err(s) => return s,
+        };
+        if n > 0 && (names.is_null() || values.is_null()) {
+            return fail(RbStatus::InvalidArgument, "names or values is NULL");
+        }
+        let mut inputs = Inputs::default();
+        for i in 0..n {
+            // SAFETY: the caller's arrays of n.
+            let (p, v) = unsafe { (*names.add(i), *values.add(i)) };
+            // SAFETY: the caller's NUL-terminated string.
+            let name = match unsafe { text(p, "names[i]") } {
+                Ok(t) => t,
+                Err(s) => return s,
+            };
+            let Some(k) = Input::by_name(name) else {
+                return fail(RbStatus::InvalidArgument, format!("{name} is not an input"));
+            };
+            inputs[k] = v;
+        }
+        match RbInstance::at(cfg.params.clone(), inputs, start_time) {
+            Ok(inst) => {
+                // SAFETY: as above.
+                unsafe { *out = Box::into_raw(Box::new(inst)) };
+                RbStatus::Ok
+            }
+            Err(s) => s,
+        }
+    })
+}
+
+/// The instance's linear model in multiblade coordinates at its current state
+/// (`samples` = 1) or averaged over `samples` (1…360) azimuths of the next revolution along
+/// its own response (the instance does not move); docs/model.md §9. Free `*out` with
+/// `rb_linearization_free`.
+///
+/// # Safety
+/// `inst` from `rb_instance_new`; `out` a writable pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rb_instance_linearize(
+    inst: *const RbInstance,
+    samples: u32,
+    out: *mut *mut RbLinearization,
+) -> RbStatus {
+    guarded(|| {
+        if out.is_null() {
+            return fail(RbStatus::InvalidArgument, "out is NULL");
+        }
+        // SAFETY: checked non-null.
+        unsafe { *out = std::ptr::null_mut() };
+        // SAFETY: the caller's contract.
+        let inst = match unsafe { instance_ref(inst) } {
+            Ok(i) => i,
+            Err(s) => return s,
+        };
+        match inst.model().linearize(samples as usize) {
+            Ok(lin) => {
+                let c = |v: &[String]| -> Vec<CString> {
+                    v.iter()
+                        .map(|s| CString::new(s.as_str()).unwrap_or_default())
+                        .collect()
+                };
+                let names = [c(&lin.states), c(&lin.inputs), c(&lin.outputs)];
+                // SAFETY: checked non-null.
+                unsafe { *out = Box::into_raw(Box::new(RbLinearization { lin, names })) };
+                RbStatus::Ok
+            }
+            Err(e) => fail(RbStatus::ModelError, e.0),
+        }
+    })
+}
+
+/// The numbers of states, inputs and outputs, into the non-NULL pointers.
+///
+/// # Safety
+/// `lin` from `rb_instance_linearize`; each pointer NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rb_linearization_dims(
+    lin: *const RbLinearization,
+    n_states: *mut usize,
+    n_inputs: *mut usize,
+    n_outputs: *mut usize,
+) -> RbStatus {
+    guarded(|| {
+        // SAFETY: the caller's contract.
+        let Some(l) = (unsafe { lin.as_ref() }) else {
+            return fail(RbStatus::InvalidArgument, "linearization is NULL");
+        };
+        for (p, v) in [
+            (n_states, l.names[0].len()),
+            (n_inputs, l.names[1].len()),
+            (n_outputs, l.names[2].len()),
+        ] {
+            if !p.is_null() {
+                // SAFETY: non-null, the caller's writable size_t.
+                unsafe { *p = v };
+            }
+        }
+        RbStatus::Ok
+    })
+}
+
+/// Matrix `which` ('A', 'B', 'C' or 'D') in row-major order into `out` of `len` doubles
+/// (A: states × states, B: states × inputs, C: outputs × states, D: outputs × inputs); a
+/// `len` other than the matrix's size is refused.
+///
+/// # Safety
+/// `lin` from `rb_instance_linearize`; `out` writable for `len` doubles.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rb_linearization_matrix(
+    lin: *const RbLinearization,
+    which: c_char,
+    out: *mut f64,
+    len: usize,
+) -> RbStatus {
+    guarded(|| {
+        // SAFETY: the caller's contract.
+        let Some(l) = (unsafe { lin.as_ref() }) else {
+            return fail(RbStatus::InvalidArgument, "linearization is NULL");
+        };
+        let m = match which as u8 {
+            b'A' => &l.lin.a,
+            b'B' => &l.lin.b,
+            b'C' => &l.lin.c,
+            b'D' => &l.lin.d,
+            w => {
+                return fail(
+                    RbStatus::InvalidArgument,
+                    format!("which = {w}: must be 'A', 'B', 'C' or 'D'"),
+                );
+            }
+        };
+        if len != m.len() {
+            return fail(
+                RbStatus::InvalidArgument,
+                format!(
+                    "len = {len}: matrix {} is {} x {} = {}",
+                    which as u8 as char,
+                    m.nrows(),
+                    m.ncols(),
+                    m.len()
+                ),
+            );
+        }
+        if out.is_null() {
+            return fail(RbStatus::InvalidArgument, "out is NULL");
+        }
+        // SAFETY: non-null, writable for len = rows × cols doubles (the caller's contract).
+        let dst = unsafe { std::slice::from_raw_parts_mut(out, len) };
+        for r in 0..m.nrows() {
+            for c in 0..m.ncols() {
+                dst[r * m.ncols() + c] = m[(r, c)];
+            }
+        }
+        RbStatus::Ok
+    })
+}
+
+/// The name of state, input or output `i` (`kind` `RB_LINEAR_STATE`, `_INPUT`, `_OUTPUT`):
+/// e.g. "q[1].cos1", "rotor.collective", "hub.moment[2]"; NULL out of range. Valid while
+/// `lin` is.
+///
+/// # Safety
+/// `lin` NULL or from `rb_instance_linearize`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rb_linearization_name(
+    lin: *const RbLinearization,
+    kind: i32,
+    i: usize,
+) -> *const c_char {
+    // SAFETY: the caller's contract.
+    let Some(l) = (unsafe { lin.as_ref() }) else {
+        return std::ptr::null();
+    };
+    usize::try_from(kind)
+        .ok()
+        .and_then(|k| l.names.get(k))
+        .and_then(|v| v.get(i))
+        .map_or(std::ptr::null(), |s| s.as_ptr())
+}
+
+/// Free a linear model (NULL is ignored).
+///
+/// # Safety
+/// `lin` NULL or from `rb_instance_linearize`, freed once.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn rb_linearization_free(lin: *mut RbLinearization) {
+    if !lin.is_null() {
+        // SAFETY: the caller's contract.
+        drop(unsafe { Box::from_raw(lin) });
+    }
+}
