@@ -541,6 +541,17 @@ def report(results):
     init40 = rust_find(rs, "init", elements=40, modes=10)
     rrow("Rust  Model::new, 40 elements (default), 10 modes", init40,
          f"<= {TARGETS['init_ms']:g} ms", TARGETS["init_ms"] * 1e6)
+    # Issue 14: the kept modes only at initialization, the other reported ones on first read.
+    # The path before (every reported mode solved at initialization) is reconstructed from the
+    # phases of this same run: Model::new - solve(kept) + solve(reported).
+    s_kept = rust_find(rs, "init_phase", name="Modes::solve, 10 modes of 160 DOFs")
+    s_all = rust_find(rs, "init_phase", name="Modes::solve, 40 modes of 160 DOFs")
+    before = init40["min_ns"] - s_kept["min_ns"] + s_all["min_ns"]
+    row("Rust    the path before (40 modes solved at init), reconstructed", fmt_ns(before))
+    ratio = init40["min_ns"] / before
+    row("Rust    Model::new now / before", f"{ratio:.2f} x", "", "<= 0.5 x", ratio <= 0.5)
+    rrow("Rust    Model::new + every reported mode read (lazy solve)",
+         rust_find(rs, "init_phase", name="Model::new + every reported mode read"))
     rrow("Rust  Model::new, 200 elements", rust_find(rs, "init", elements=200, modes=10))
     for n in (10, 30):
         rrow(f"Rust  step(1 ms) + outputs(), {n} modes", rust_find(rs, "step", elements=40, modes=n))

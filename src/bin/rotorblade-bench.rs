@@ -228,7 +228,7 @@ fn bench_phases(h: &mut Harness, dt: f64) {
         },
     );
     let fe = FeModel::assemble(&beam, &config).expect("fe");
-    let solved = reference.modes().len();
+    let solved = reference.reported_modes().map_or(n as usize, |m| m.len());
     for k in [n as usize, solved] {
         h.run(
             "init_phase",
@@ -239,6 +239,17 @@ fn bench_phases(h: &mut Harness, dt: f64) {
             },
         );
     }
+    // What a host pays that reads every reported frequency: the lazy solve of the
+    // reported modes on top of Model::new (issue 14).
+    h.run(
+        "init_phase",
+        "Model::new + every reported mode read".into(),
+        (e, n),
+        || {
+            let m = model(e, n);
+            black_box(m.reported_modes().map(|r| r.len()));
+        },
+    );
     // How the eigenproblem grows with the mesh (Lanczos on the banded pencil).
     for elements in [200, 400] {
         let fine = model(elements, n);

@@ -9,6 +9,7 @@ use crate::model::variables::{ENUM_TYPES, variables};
 use crate::model::{Inputs, Model, Parameters, PitchMode};
 use crate::section::PROFILE_POINTS;
 use crate::section::geometry::AirfoilSection;
+use crate::structure::fem::ModeKind;
 use std::fmt::Write;
 
 /// The paper's Tables 5 and 6, as printed (reference values for the validation table only):
@@ -110,11 +111,15 @@ fn validation(html: &mut String) {
 column; its FE column is a 3-D shell/solid model, a different structure.</p>\n\
 <table><tr><th></th><th>paper analytical</th><th>paper 3-D FE</th><th>ours, closed form</th><th>ours, FE</th><th>FE vs analytical</th></tr>\n");
     let d = rest.derived();
+    let (bending, torsion) = (
+        rest.kind_frequencies(ModeKind::Bending),
+        rest.kind_frequencies(ModeKind::Torsion),
+    );
     for (i, (name, ana, fe3)) in TABLE5.iter().enumerate() {
         let (closed, fe) = if i < 3 {
-            (d.paper.bending[i], d.bending[i])
+            (d.paper.bending[i], bending[i])
         } else {
-            (d.paper.torsion[i - 3], d.torsion[i - 3])
+            (d.paper.torsion[i - 3], torsion[i - 3])
         };
         let _ = writeln!(
             html,
@@ -123,13 +128,14 @@ column; its FE column is a 3-D shell/solid model, a different structure.</p>\n\
         );
     }
     let d = spin.derived();
+    let bending = spin.kind_frequencies(ModeKind::Bending);
     for (i, (name, ana, fe3)) in TABLE6.iter().enumerate() {
         let _ = writeln!(
             html,
             "<tr><td>{name}, &Omega; = 44.5 rad/s</td><td class=n>{ana:.2}</td><td class=n>{fe3:.2}</td><td class=n>{:.3}</td><td class=n>{:.3}</td><td class=n>{:+.2} %</td></tr>",
             d.paper.bending[i],
-            d.bending[i],
-            pct(d.bending[i], *ana)
+            bending[i],
+            pct(bending[i], *ana)
         );
     }
     let _ = writeln!(

@@ -30,7 +30,7 @@ use crate::section::SectionProperties;
 use crate::structure::closed_form::PaperFrequencies;
 use crate::structure::fem::{FeModel, ModeKind, Modes, StructureError};
 use std::fmt;
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 /// A known of a directional derivative: an input or a continuous state (0..MAX_MODES: qᵢ,
 /// then q̇ᵢ).
@@ -49,13 +49,6 @@ pub struct Derived {
     pub section: SectionProperties,
     /// Closed-form frequencies at Ω.
     pub paper: PaperFrequencies,
-    /// First three bending-governed FE frequencies at Ω, Hz (NaN if fewer were found).
-    pub bending: [f64; 3],
-    /// First three torsion-governed FE frequencies at Ω, Hz (NaN if fewer were found).
-    pub torsion: [f64; 3],
-    /// First three lag-governed FE frequencies at Ω, Hz (NaN without a lag field or if fewer
-    /// were found).
-    pub lag: [f64; 3],
     /// The solved trim pitch, rad; reported under `fixed` too, NaN there if trim is unreachable.
     pub pitch_trim: f64,
     /// Hover inflow u_p of Eq. 24, m/s.
@@ -118,6 +111,8 @@ pub struct Model {
     /// perturbed copies) does not copy the dense matrices.
     fe: Arc<FeModel>,
     modes: Arc<Modes>,
+    /// The modes reported beyond the kept ones, solved on first read.
+    reported: Arc<Reported>,
     /// The blade file of `blade.properties`, read once at initialization.
     blade: Option<Arc<BladeFile>>,
     /// The blades' responses (`rotor.blades` = N of them), blade 1 first; blade k at
@@ -181,10 +176,26 @@ impl Kind {
     }
 }
 
-/// Modes solved at initialization: every reported one (`modes.frequency[1..MAX_MODES]`), at
-/// least `solver.modes`, at most the mesh's degrees of freedom.
+/// Modes solved at initialization: the kept ones (`solver.modes`); the rest of the reported
+/// ones (`modes.frequency[1..MAX_MODES]`, the first three of each kind) are solved when first
+/// read ([`Model::reported_modes`], issue 14).
 fn modes_to_solve(params: &Parameters, n_dofs: usize) -> usize {
+    (params.modes.max(1) as usize).min(n_dofs)
+}
+
+/// Modes reported (`modes.frequency[1..MAX_MODES]`): every one up to MAX_MODES, at least
+/// `solver.modes`, at most the mesh's degrees of freedom.
+fn modes_to_report(params: &Parameters, n_dofs: usize) -> usize {
     variables::MAX_MODES.max(params.modes as usize).min(n_dofs)
+}
+
+/// The reported modes, solved once on first read and shared by the model's clones (the FE
+/// model they are of is immutable; a rotor-speed change starts a new one).
+#[derive(Debug, Default)]
+struct Reported {
+    /// The reported modes when more than the kept ones (None: the kept ones are all of
+    /// them; Err: the larger eigenproblem failed, reported as NaN).
+    modes: OnceLock<Option<Result<Modes, String>>>,
 }
 
 impl Model {
@@ -240,6 +251,7 @@ impl Model {
             derived,
             fe: Arc::new(fe),
             modes: Arc::new(modes),
+            reported: Arc::default(),
             blade,
             inflow,
             blades,
@@ -408,13 +420,9 @@ impl Model {
             )));
         }
         let modes = Modes::solve(&fe, modes_to_solve(params, fe.n_dofs()))?;
-        let nth = |kind| [1, 2, 3].map(|n| modes.nth(kind, n).unwrap_or(f64::NAN));
         let derived = Derived {
             section,
             paper,
-            bending: nth(ModeKind::Bending),
-            torsion: nth(ModeKind::Torsion),
-            lag: nth(ModeKind::Lag),
             pitch_trim,
             inflow_hover,
             trim: [0.0; 3],
@@ -442,10 +450,30 @@ impl Model {
         &self.fe
     }
 
-    /// The modes of the finite-element model at the current Ω (more than `solver.modes` may
-    /// be solved; the first `solver.modes` are kept in the modal model).
+    /// The kept modes of the finite-element model at the current Ω (`solver.modes` of them).
     pub fn modes(&self) -> &Modes {
         &self.modes
+    }
+
+    /// The reported modes (`modes.frequency[1..MAX_MODES]`: up to MAX_MODES), the kept ones
+    /// first; solved on first call when more than the kept ones (None if that failed).
+    pub fn reported_modes(&self) -> Option<&Modes> {
+        let want = modes_to_report(&self.params, self.fe.n_dofs());
+        if want <= self.modes.len() {
+            return Some(&self.modes);
+        }
+        self.reported
+            .modes
+            .get_or_init(|| Some(Modes::solve(&self.fe, want).map_err(|e| e.to_string())))
+            .as_ref()
+            .and_then(|r| r.as_ref().ok())
+    }
+
+    /// The first three FE frequencies of `kind` at Ω among the reported modes, Hz (NaN if
+    /// fewer were found, or without a lag field for [`ModeKind::Lag`]).
+    pub fn kind_frequencies(&self, kind: ModeKind) -> [f64; 3] {
+        let modes = self.reported_modes();
+        [1, 2, 3].map(|n| modes.and_then(|m| m.nth(kind, n)).unwrap_or(f64::NAN))
     }
 
     /// Current time, s.
@@ -641,6 +669,7 @@ impl Model {
         self.derived = derived;
         self.fe = Arc::new(fe);
         self.modes = Arc::new(modes);
+        self.reported = Arc::default();
         self.extras = extras;
         self.params = params;
         // The input rates stay in force across the change (fmi2SetRealInputDerivatives).

@@ -578,7 +578,7 @@ fn blade_variables(t: &mut Table) {
     t.output("tip.v_dot", "m/s", "tip lag velocity", |o| o.tip_v_dot);
     t.output("root.inplane_shear", "N", "root in-plane shear, positive in the direction of rotation: in-plane inertial and centrifugal forces summed (no in-plane aerodynamic load in hover)", |o| o.root_inplane_shear);
     t.output("root.lag_moment", "N.m", "root lag (edgewise) bending moment by force summation, the centrifugal force at the deflected centre of mass included", |o| o.root_lag_moment);
-    t.array3("freq.lag", "Hz", "lag-governed natural frequency of the finite-element model at rotor.omega (NaN for the paper's blade, which has no lag field, or if not among the solved modes)", |m, i| m.derived().lag[i]);
+    t.array3("freq.lag", "Hz", "lag-governed natural frequency of the finite-element model at rotor.omega (NaN for the paper's blade, which has no lag field, or if not among the solved modes)", |m, i| m.kind_frequencies(crate::structure::fem::ModeKind::Lag)[i]);
 }
 /// The table, built once on first use and kept as a leaked box, so that the library's
 /// unload hook can give it back ([`table_allocation`]; a Rust static is never dropped, and a

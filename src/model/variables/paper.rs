@@ -568,19 +568,19 @@ pub(super) fn calculated(t: &mut Table) {
         "closed-form torsion-governed frequency (Eq. 44, non-rotating)",
         |m, i| m.derived().paper.torsion[i],
     );
-    t.array3("freq.bending", "Hz", "bending-governed natural frequency of the finite-element model at rotor.omega (NaN if not among the solved modes)", |m, i| m.derived().bending[i]);
-    t.array3("freq.torsion", "Hz", "torsion-governed natural frequency of the finite-element model at rotor.omega (NaN if not among the solved modes)", |m, i| m.derived().torsion[i]);
+    t.array3("freq.bending", "Hz", "bending-governed natural frequency of the finite-element model at rotor.omega (NaN if not among the solved modes)", |m, i| m.kind_frequencies(crate::structure::fem::ModeKind::Bending)[i]);
+    t.array3("freq.torsion", "Hz", "torsion-governed natural frequency of the finite-element model at rotor.omega (NaN if not among the solved modes)", |m, i| m.kind_frequencies(crate::structure::fem::ModeKind::Torsion)[i]);
     for i in 0..MAX_MODES {
         let n = i + 1;
         t.calculated(&format!("modes.frequency[{n}]"), true, "Hz",
             &format!("natural frequency of finite-element mode {n} at rotor.omega, ascending (modes 1..solver.modes are kept in the modal model; NaN beyond the mesh's degrees of freedom)"),
-            |m, i| m.modes().frequencies.get(i).copied().unwrap_or(f64::NAN), i);
+            |m, i| m.reported_modes().and_then(|r| r.frequencies.get(i).copied()).unwrap_or(f64::NAN), i);
     }
     for i in 0..MAX_MODES {
         let n = i + 1;
         t.push(format!("modes.kind[{n}]"), C::CalculatedParameter, V::Tunable, "",
             format!("classification of mode {n}: bending (flap)-, torsion- or lag-governed by kinetic-energy share (0 beyond the mesh's degrees of freedom)"),
-            Access::CalculatedInteger(|m, i| match m.modes().kinds.get(i) {
+            Access::CalculatedInteger(|m, i| match m.reported_modes().and_then(|r| r.kinds.get(i)) {
                 Some(ModeKind::Bending) => 1,
                 Some(ModeKind::Torsion) => 2,
                 Some(ModeKind::Lag) => 3,
@@ -596,7 +596,11 @@ pub(super) fn calculated(t: &mut Table) {
             &format!(
                 "share of mode {n}'s kinetic energy in flap translation w (the rest in twist)"
             ),
-            |m, i| m.modes().bending_share.get(i).copied().unwrap_or(f64::NAN),
+            |m, i| {
+                m.reported_modes()
+                    .and_then(|r| r.bending_share.get(i).copied())
+                    .unwrap_or(f64::NAN)
+            },
             i,
         );
     }
