@@ -20,10 +20,12 @@ hover with uncoupled blades the collective and differential eigenvalues are the 
 the cyclic pair shifted by +-Omega; tests/rotor_linearize.rs checks that exactly).
 """
 import argparse
+import atexit
 import csv
 import ctypes
 import math
 import pathlib
+import shutil
 import sys
 import tempfile
 import zipfile
@@ -36,7 +38,9 @@ c_double_p = ctypes.POINTER(ctypes.c_double)
 
 
 def load(fmu):
+    # The library stays loaded for the process; its folder is removed at exit.
     folder = tempfile.mkdtemp(prefix="rotorblade-linearize-")
+    atexit.register(shutil.rmtree, folder, True)
     zipfile.ZipFile(fmu).extractall(folder)
     lib = ctypes.CDLL(str(pathlib.Path(folder) / "binaries" / "linux64" / "RotorBlade.so"))
     lib.rb_last_error.restype = ctypes.c_char_p
@@ -176,16 +180,21 @@ def main(argv=None):
     omega = float(start["rotor.omega"])
     radius = float(start["blade.root_offset"]) + float(start["blade.length"])
     inputs = {"aero.V_inf": 0.0}
+    kinds = {v.name: (v.causality, v.type) for v in md.modelVariables}
     for item in a.set:
         name, value = item.split("=", 1)
-        if name.startswith(("hub.", "rotor.collective", "rotor.cyclic", "aero.V_inf",
-                            "aero.inflow_delta", "inflow.nu")):
+        if name not in kinds:
+            sys.exit(f"--set {item}: {name} is not a variable of the FMU")
+        causality, kind = kinds[name]
+        if causality == "input":
             inputs[name] = float(value)
         else:
-            settings[name] = int(value) if value.lstrip("-").isdigit() else float(value)
+            settings[name] = float(value) if kind == "Real" else int(value)
     omega = settings.get("rotor.omega", omega)
     inputs.setdefault("hub.velocity[1]", a.mu * omega * radius)
-    samples = a.samples if inputs["hub.velocity[1]"] != 0.0 else 1
+    # Hover of an isotropic rotor is time-invariant (one azimuth); anything else is averaged.
+    moving = any(v != 0.0 for k, v in inputs.items() if k.startswith("hub."))
+    samples = a.samples if moving else 1
     lin, trim = linearize(lib, settings, inputs, samples)
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -206,8 +215,9 @@ def main(argv=None):
         w.writerow(["real_1/s", "imag_rad/s", "frequency_Hz", "damping_ratio", "nearest",
                     "nearest_Hz"])
         w.writerows(rows)
-    print(f"trimmed at mu = {a.mu}: thrust {trim['rotor.thrust']:.1f} N, hub moments "
-          f"{trim['hub.moment[1]']:.3g}, {trim['hub.moment[2]']:.3g} N m")
+    print(f"trimmed at mu = {a.mu} (values at t = 0; the trim holds their revolution means): "
+          f"thrust {trim['rotor.thrust']:.1f} N, hub moments {trim['hub.moment[1]']:.3g}, "
+          f"{trim['hub.moment[2]']:.3g} N m")
     print(f"{len(lin['states'])} states, {len(lin['inputs'])} inputs, {len(lin['outputs'])} "
           f"outputs ({samples} azimuths averaged)")
     print("isolated blade (vacuum): " + ", ".join(f"{f:.2f}" for f in blade) + f" Hz; 1/rev {rev:.2f} Hz")

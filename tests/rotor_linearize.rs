@@ -132,3 +132,55 @@ fn linear_model_predicts_the_nonlinear_collective_step() {
         assert!(rel < 1e-6, "{name}: {} vs {nonlinear}", y[r]);
     }
 }
+
+/// The inflow rows and columns under Pitt–Peters in forward flight (μ = 0.2, trimmed: ν0 is
+/// about 0.01 there, near the kink of |λ| in the wake skew), against central differences of
+/// the model's state derivatives with a step of 1e-6 taken here: to 1e-6 of the largest
+/// entry (a step of ν0's own size was 9 % off).
+#[test]
+fn pitt_peters_inflow_entries_against_small_central_differences() {
+    let mut p = Parameters::default();
+    p.flight.blades = 4;
+    p.flight.trim = TrimMode::ThrustAndMoments;
+    p.flight.thrust_target = 20000.0;
+    p.flight.inflow = rotorblade::model::InflowKind::PittPeters;
+    p.modes = 4;
+    let radius = p.root_offset + p.length;
+    let mut i = Inputs::default();
+    i[Input::VInf] = 0.0;
+    i[Input::HubVelocityX] = 0.2 * p.omega * radius;
+    let m = Model::new(p, i, 0.0).expect("trimmed");
+    let lin = m.linearize(1).expect("linearize");
+    let n = rotorblade::model::variables::N_STATES;
+    let slot = |j: usize| n - 3 + j;
+    let row = |j: usize| {
+        lin.states
+            .iter()
+            .position(|s| *s == format!("inflow.state[{}]", j + 1))
+            .expect("inflow state")
+    };
+    let h = 1e-6;
+    let mut worst = 0.0f64;
+    let mut scale = 0.0f64;
+    for j in 0..3 {
+        let deriv = |d: f64| {
+            let mut c = m.clone();
+            c.set_state_value(slot(j), c.state_value(slot(j)) + d);
+            let mut dx = vec![0.0; n];
+            c.state_derivatives(&mut dx);
+            dx
+        };
+        let (up, down) = (deriv(h), deriv(-h));
+        for i in 0..3 {
+            let fd = (up[slot(i)] - down[slot(i)]) / (2.0 * h);
+            let a = lin.a[(row(i), row(j))];
+            worst = worst.max((a - fd).abs());
+            scale = scale.max(fd.abs());
+        }
+    }
+    println!(
+        "Pitt-Peters inflow block: worst {:.2e} of its largest entry {scale:.3e}",
+        worst / scale
+    );
+    assert!(worst < 1e-6 * scale, "{worst} of {scale}");
+}

@@ -56,8 +56,8 @@ fn trim_meets_thrust_and_zero_hub_moments_in_the_stepped_response() {
             means[1] / scale,
             means[2] / scale
         );
-        // The thrust to the trim's integration error (1.25° steps against the model's
-        // adaptive ones, measured 4–6e-8), the moments to the 1e-6 of T R.
+        // The thrust to the trim's integration error (its fixed steps against the model's
+        // adaptive ones, measured ≤ 2e-8), the moments to the 1e-6 of T R.
         assert!((means[0] / thrust - 1.0).abs() < 5e-7, "{means:?}");
         assert!(
             means[1].abs() < 1e-6 * scale && means[2].abs() < 1e-6 * scale,
@@ -66,22 +66,25 @@ fn trim_meets_thrust_and_zero_hub_moments_in_the_stepped_response() {
     }
 }
 
-/// Continuity in μ: at nine equally spaced μ from 0.1 to 0.3 no step of a control is more
-/// than twice its neighbours' (a jump to another solution branch would be), and the
-/// second differences stay below half the largest first difference (a smooth curve: the
-/// collective's minimum, the power bucket, is no jump).
+/// Continuity in μ: at nine equally spaced μ from 0.1 to 0.3 each control is a smooth curve —
+/// a least-squares quartic through the nine values leaves residuals below 1 % of the control's
+/// range over them (a jump to another solution branch would leave a residual of the jump's
+/// size; the collective's minimum, the power bucket, is no jump).
 #[test]
 fn trimmed_controls_are_continuous_in_advance_ratio() {
-    let controls: Vec<[f64; 3]> = (0..9)
-        .map(|k| trimmed(0.1 + 0.025 * k as f64, 20000.0).derived().trim)
+    let mus: Vec<f64> = (0..9).map(|k| 0.1 + 0.025 * k as f64).collect();
+    let controls: Vec<[f64; 3]> = mus
+        .iter()
+        .map(|&mu| trimmed(mu, 20000.0).derived().trim)
         .collect();
+    let x = nalgebra::DMatrix::from_fn(9, 5, |r, c| (mus[r] - 0.2).powi(c as i32));
     for j in 0..3 {
-        let d1: Vec<f64> = controls.windows(2).map(|w| w[1][j] - w[0][j]).collect();
-        let d2: Vec<f64> = d1.windows(2).map(|w| w[1] - w[0]).collect();
-        let big = d1.iter().fold(0.0f64, |a, d| a.max(d.abs()));
-        let curl = d2.iter().fold(0.0f64, |a, d| a.max(d.abs()));
-        println!("control {j}: largest step {big:.3e} rad, largest second difference {curl:.3e}");
-        assert!(curl < 0.5 * big, "control {j}: {controls:?}");
+        let y = nalgebra::DVector::from_fn(9, |r, _| controls[r][j]);
+        let coef = x.clone().svd(true, true).solve(&y, 1e-14).expect("fit");
+        let residual = (&x * coef - &y).amax();
+        let range = y.max() - y.min();
+        println!("control {j}: range {range:.3e} rad, quartic-fit residual {residual:.2e}");
+        assert!(residual < 0.01 * range, "control {j}: {controls:?}");
     }
 }
 

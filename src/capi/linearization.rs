@@ -58,13 +58,19 @@ pub unsafe extern "C" fn rb_instance_new_at(
             // SAFETY: the caller's arrays of n.
             let (p, v) = unsafe { (*names.add(i), *values.add(i)) };
             // SAFETY: the caller's NUL-terminated string.
-            let name = match unsafe { text(p, "names[i]") } {
+            let name = match unsafe { text(p, &format!("names[{i}]")) } {
                 Ok(t) => t,
                 Err(s) => return s,
             };
             let Some(k) = Input::by_name(name) else {
                 return fail(RbStatus::InvalidArgument, format!("{name} is not an input"));
             };
+            if !v.is_finite() {
+                return fail(
+                    RbStatus::InvalidArgument,
+                    format!("{name} = {v} is not finite"),
+                );
+            }
             inputs[k] = v;
         }
         match RbInstance::at(cfg.params.clone(), inputs, start_time) {

@@ -17,7 +17,9 @@
 //! rotor's mean hub loads are N times blade 1's means, and blade k's state at t₀ is blade 1's
 //! orbit at t₀ + kT/N. Under Pitt–Peters inflow the three inflow states join the unknowns
 //! with their steady equations, V L⁻¹ ν = C̄ for the revolution-mean loading C̄ (the N/rev
-//! ripple of the inflow under the blades' passage is left out — small for N ≥ 3, stated).
+//! ripple of the inflow under the blades' passage is left out: measured for N = 4, the
+//! stepped rotor then holds the thrust to 1–3e-5 and the hub moments to 5e-6 of T·R; for
+//! N ≤ 2 the ripple is large and so is what the trim leaves).
 //!
 //! The revolution is integrated by Lawson's RK4 ([`Lawson4`]) in a fixed number of equal
 //! steps (a smooth map for the difference Jacobian: no adaptive step count to switch under a
@@ -36,14 +38,22 @@ use crate::numeric::newton::{self, Failure};
 use crate::response::ResponseError;
 use std::f64::consts::{PI, TAU};
 
-/// Largest azimuth of one trim integration step, rad (ours: 1.25°. Measured on the default
-/// blade, four blades at μ = 0.1…0.3: the model's own adaptive stepping, started on the
-/// trimmed orbit, holds the mean thrust to 4–6e-8 of the target and the mean hub moments to
-/// 4e-9 of T·R; at 2.5° the thrust was off by 5e-7, as fourth order predicts.)
+/// Largest azimuth of one trim integration step, rad (ours: 1.25°, refined further by the
+/// step check. Measured on the default blade, four blades at μ = 0.1…0.3: the model's own
+/// adaptive stepping, started on the trimmed orbit, holds the mean thrust to 2e-8 of the
+/// target and the mean hub moments to 2e-9 of T·R; with a fixed 2.5° the thrust was off by
+/// 5e-7, as fourth order predicts.)
 pub const TRIM_AZIMUTH_STEP: f64 = 1.25 * PI / 180.0;
 
-/// Most integration steps of one revolution (ours: 2¹⁶, 0.0055° each).
+/// Most integration steps of one revolution, the doubled check included (ours: 2¹⁶,
+/// 0.0055° each).
 const MAX_STEPS: usize = 1 << 16;
+
+/// The step count's check at the solution, in units of `solver.tolerance` (ours: measured on
+/// the default blade, the trim at the first guess's count holds the stepped model's means to
+/// 2e-8 of T* and 2e-9 of T·R, while the revolution's end state still moves by ~1e-6 on
+/// halving the steps).
+const SOLUTION_CHECK: f64 = 100.0;
 
 /// Largest change of a control in one Newton step, rad (ours: keeps the iteration in the
 /// linear range of the lift).
@@ -81,8 +91,9 @@ pub struct Problem {
     pub t0: f64,
     /// The inflow is Pitt–Peters' (its steady states join the unknowns).
     pub pitt_peters: bool,
-    /// Largest |collective| and |cyclic| (base pitch, inputs and controls together) the
-    /// lift model holds, rad; an iterate past it ends the trim with an error naming it.
+    /// Largest |collective| + |cyclic| (base pitch, inputs and controls together: the
+    /// largest root pitch over a revolution) the lift model holds, rad; a trial past it is
+    /// rejected, and a trim that cannot stay within it is an error naming it.
     pub pitch_limit: f64,
     /// How the limit is stated in that error.
     pub pitch_range: &'static str,
@@ -230,7 +241,7 @@ pub fn solve<M: Fn(&FlightResponse, f64) -> Sample>(
     let mut nu0 = [0.0; 3];
     if p.pitt_peters && q > 0.0 {
         let [vx, vy, vz] = base.vec3(Input::HubVelocityX);
-        let vh = (p.thrust.abs() / (2.0 * setup.strip.rho * PI * radius * radius)).sqrt();
+        let vh = crate::aero::hover_inflow(p.thrust.abs(), setup.strip.rho, PI * radius * radius);
         nu0[0] = glauert(vh, (vx * vx + vy * vy).sqrt(), -vz) / omega_r;
     }
     let inputs_of = |z: &[f64]| {
@@ -249,48 +260,19 @@ pub fn solve<M: Fn(&FlightResponse, f64) -> Sample>(
         z0.extend(nu0);
     }
     let (settled, _) = rev.run(blade.y(), inputs_of(&z0), None)?;
-    // The step count: doubled until a revolution's end state agrees with the one of twice
-    // the steps to `solver.tolerance` of the state's size (explicitly integrated aerodynamic
-    // damping of stiff modes needs short steps; a fixed count keeps the map smooth).
-    loop {
-        let (coarse, _) = rev.run(&settled, inputs_of(&z0), None)?;
-        rev.steps *= 2;
-        let fine = rev.run(&settled, inputs_of(&z0), None);
-        rev.steps /= 2;
-        let (fine, _) = fine?;
-        let size = fine.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-        let diff = fine
-            .iter()
-            .zip(&coarse)
-            .fold(0.0f64, |a, (u, v)| a.max((u - v).abs()));
-        if diff <= setup.tolerance * size {
-            break;
-        }
-        if rev.steps >= MAX_STEPS {
-            return Err(ResponseError(format!(
-                "trim: a revolution in {} steps still changes by {:.3e} of the state when the \
-                 steps are halved (solver.tolerance = {}): the response is too stiff to trim",
-                rev.steps,
-                diff / size.max(f64::MIN_POSITIVE),
-                setup.tolerance
-            )));
-        }
-        rev.steps *= 2;
-    }
+    refine_steps(&mut rev, &settled, inputs_of(&z0), setup.tolerance)?;
     z0[..n_y].copy_from_slice(&settled);
-    let y_ref = settled.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(1e-9);
+    let y_ref = max_abs(&settled).max(1e-9);
+    // The furthest pitch a rejected trial reached (for the error when no trim is found).
+    let beyond = std::cell::Cell::new(None::<(f64, f64)>);
     let residual = |rev: &mut Revolution<'_, M>, z: &[f64]| -> Result<Vec<f64>, ResponseError> {
         let inputs = inputs_of(z);
         let collective = setup.base_pitch + inputs[Input::Collective];
         let cyclic = inputs[Input::CyclicCos].hypot(inputs[Input::CyclicSin]);
-        if collective.abs() > p.pitch_limit || cyclic > p.pitch_limit {
-            return Err(ResponseError(format!(
-                "trim.thrust_target = {} N: no trim within the lift model's range: the \
-                 iteration reached a collective pitch of {collective:.3} rad and a cyclic of \
-                 {cyclic:.3} rad, beyond {} (a smaller target, or an aero.airfoil_table with \
-                 stall)",
-                p.thrust, p.pitch_range
-            )));
+        if collective.abs() + cyclic > p.pitch_limit {
+            // Outside the lift model's range: a rejected point (Newton backtracks).
+            beyond.set(Some((collective, cyclic)));
+            return Ok(vec![f64::INFINITY; z.len()]);
         }
         let (y1, m) = rev.run(&z[..n_y], inputs, None)?;
         let mut r: Vec<f64> = y1.iter().zip(z).map(|(a, b)| (a - b) / y_ref).collect();
@@ -330,29 +312,35 @@ pub fn solve<M: Fn(&FlightResponse, f64) -> Sample>(
         max_iterations: MAX_ITERATIONS,
         refresh: 0.5,
     };
-    let solution = newton::solve(|z| residual(&mut rev, z), &z0, &opts);
-    let s = match solution {
-        Ok(s) => s,
-        Err(Failure::Evaluation(e)) => return Err(e),
-        Err(Failure::Singular(s)) | Err(Failure::NotConverged(s)) => {
-            let r = &s.residual;
-            return Err(ResponseError(format!(
-                "trim.thrust_target = {} N: no trim found after {} Newton steps (controls \
-                 {:.4}, {:.4}, {:.4} rad; thrust off by {:.3e} of the target, mean hub moments \
-                 {:.3e}, {:.3e} of thrust x radius, orbit off periodic by {:.3e} of its \
-                 size): the rotor cannot carry this thrust with zero hub moments at this \
-                 flight condition",
-                p.thrust,
-                s.iterations,
-                s.z[n_y],
-                s.z[n_y + 1],
-                s.z[n_y + 2],
-                r[n_y],
-                r[n_y + 1],
-                r[n_y + 2],
-                r[..n_y].iter().fold(0.0f64, |a, v| a.max(v.abs()))
-            )));
+    // Solved with the step count of the first guess, then again from the solution (with its
+    // last Jacobian) while the solution's own loads need more steps: checked there against
+    // SOLUTION_CHECK × tolerance, which catches a step count the solution's loads make
+    // unstable or inaccurate without refining an accurate one further (ours).
+    let mut z_start = z0;
+    let mut total = (0, 0);
+    let mut lu = None;
+    let s = loop {
+        let solution = newton::solve_from(|z| residual(&mut rev, z), &z_start, lu, &opts);
+        let s = match solution {
+            Ok(s) => s,
+            Err(Failure::Evaluation(e)) => return Err(e),
+            Err(Failure::Singular(s)) | Err(Failure::NotConverged(s)) => {
+                return Err(no_trim(p, &s, n_y, beyond.get()));
+            }
+        };
+        total = (total.0 + s.iterations, total.1 + s.jacobians);
+        let steps = rev.steps;
+        refine_steps(
+            &mut rev,
+            &s.z[..n_y],
+            inputs_of(&s.z),
+            SOLUTION_CHECK * setup.tolerance,
+        )?;
+        if rev.steps == steps {
+            break s;
         }
+        z_start = s.z;
+        lu = s.lu;
     };
     let z = &s.z;
     let inputs = inputs_of(z);
@@ -368,7 +356,87 @@ pub fn solve<M: Fn(&FlightResponse, f64) -> Sample>(
         nu,
         states,
         loads: [nb_f * m.thrust, nb_f * m.roll, nb_f * m.pitch],
-        iterations: s.iterations,
-        jacobians: s.jacobians,
+        iterations: total.0,
+        jacobians: total.1,
     })
+}
+
+/// ‖v‖∞ (NaN if any entry is).
+fn max_abs(v: &[f64]) -> f64 {
+    v.iter().fold(0.0f64, |a, x| {
+        if x.is_nan() || a.is_nan() {
+            f64::NAN
+        } else {
+            a.max(x.abs())
+        }
+    })
+}
+
+/// Double `rev.steps` until a revolution from `y0` under `inputs` ends within `tolerance` of
+/// the state's size of the one with twice the steps (explicitly integrated aerodynamic
+/// damping of stiff modes needs short steps; a fixed count keeps the map smooth).
+fn refine_steps<M: Fn(&FlightResponse, f64) -> Sample>(
+    rev: &mut Revolution<'_, M>,
+    y0: &[f64],
+    inputs: Inputs,
+    tolerance: f64,
+) -> Result<(), ResponseError> {
+    loop {
+        let (coarse, _) = rev.run(y0, inputs, None)?;
+        rev.steps *= 2;
+        let fine = rev.run(y0, inputs, None);
+        rev.steps /= 2;
+        let (fine, _) = fine?;
+        let size = max_abs(&fine);
+        let diff: Vec<f64> = fine.iter().zip(&coarse).map(|(u, v)| u - v).collect();
+        let diff = max_abs(&diff);
+        if diff <= tolerance * size {
+            return Ok(());
+        }
+        if 2 * rev.steps > MAX_STEPS {
+            return Err(ResponseError(format!(
+                "trim: a revolution in {} steps still changes by {:.3e} of the state when the \
+                 steps are halved (solver.tolerance = {tolerance}): the response is too stiff \
+                 to trim",
+                rev.steps,
+                diff / size.max(f64::MIN_POSITIVE),
+            )));
+        }
+        rev.steps *= 2;
+    }
+}
+
+/// The error when Newton's method stops without a trim: the pitch range if trials left it,
+/// else the residuals reached.
+fn no_trim(
+    p: &Problem,
+    s: &newton::Solution,
+    n_y: usize,
+    beyond: Option<(f64, f64)>,
+) -> ResponseError {
+    if let Some((collective, cyclic)) = beyond {
+        return ResponseError(format!(
+            "trim.thrust_target = {} N: no trim within the lift model's range: the iteration \
+             reached a collective pitch of {collective:.3} rad with a cyclic of {cyclic:.3} rad, \
+             beyond {} for the two together (a smaller target, or an aero.airfoil_table with \
+             stall)",
+            p.thrust, p.pitch_range
+        ));
+    }
+    let r = &s.residual;
+    ResponseError(format!(
+        "trim.thrust_target = {} N: no trim found after {} Newton steps (controls {:.4}, \
+         {:.4}, {:.4} rad; thrust off by {:.3e} of the target, mean hub moments {:.3e}, \
+         {:.3e} of thrust x radius, orbit off periodic by {:.3e} of its size): the rotor \
+         cannot carry this thrust with zero hub moments at this flight condition",
+        p.thrust,
+        s.iterations,
+        s.z[n_y],
+        s.z[n_y + 1],
+        s.z[n_y + 2],
+        r[n_y],
+        r[n_y + 1],
+        r[n_y + 2],
+        max_abs(&r[..n_y])
+    ))
 }

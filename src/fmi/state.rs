@@ -11,7 +11,8 @@
 //!        | blade file applied u8
 //!        | has model u8 [ time f64 | trim inputs N×f64 | modal pairs u32 | (q, q̇) f64 pairs
 //!                        | azimuth carrier t, sin, cos f64 | age u32
-//!                        | forward flight's last error estimate f64 | flight u8 ]
+//!                        | forward flight's last error estimate f64 | flight u8
+//!                        | trimmed controls 3×f64 ]
 //! ```
 //!
 //! little-endian. Deserializing rebuilds the model from the parameters (the eigenproblem is
@@ -32,7 +33,9 @@ const MAGIC: &[u8; 4] = b"RBFS";
 /// rate, and the forward-flight parameters (issue 12).
 /// 5: after the azimuth carrier, forward flight's last error estimate and the response kind
 /// (1 forward flight, 0 the paper's), so that a restore rebuilds the response it was.
-const VERSION: u32 = 6;
+/// 6: every blade's pairs and carrier, the inflow state. 7: after the response kind, the
+/// trimmed controls (3 f64), taken as they are on a restore instead of solving the trim again.
+const VERSION: u32 = 7;
 
 /// Everything an instance holds, as fmi2GetFMUstate copies it.
 #[derive(Debug, Clone)]
@@ -166,6 +169,9 @@ impl Snapshot {
                 }
                 p.extend_from_slice(&d.error_estimate.to_le_bytes());
                 p.push(m.is_flight() as u8);
+                for v in m.derived().trim {
+                    p.extend_from_slice(&v.to_le_bytes());
+                }
             }
         }
         let mut out = Vec::with_capacity(p.len() + 24);
@@ -298,10 +304,20 @@ impl Snapshot {
                     1 => true,
                     _ => return Err("FMU state: bad response kind".into()),
                 };
+                let controls = [r.f64()?, r.f64()?, r.f64()?];
+                if controls.iter().any(|c| !c.is_finite()) {
+                    return Err("FMU state: non-finite trimmed controls".into());
+                }
                 // Rebuilt at the inputs it was derived at (the trim depends on them), then
                 // moved to the current inputs and rates.
-                let mut m = Model::rebuild(params.clone(), trim_inputs, start_time, flight)
-                    .map_err(|e| format!("FMU state: rebuilding the model: {e}"))?;
+                let mut m = Model::rebuild(
+                    params.clone(),
+                    trim_inputs,
+                    start_time,
+                    flight,
+                    Some(controls),
+                )
+                .map_err(|e| format!("FMU state: rebuilding the model: {e}"))?;
                 m.set_inputs_and_rates(inputs, input_rates)
                     .map_err(|e| format!("FMU state: {e}"))?;
                 m.restore(time, &d).map_err(|e| e.0)?;

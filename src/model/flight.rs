@@ -192,7 +192,7 @@ impl FlightParameters {
             "trim.thrust_target",
             self.thrust_target,
             self.thrust_target.abs() <= MAX_THRUST_TARGET,
-            "must lie within ±2452500 N",
+            &format!("must lie within ±{MAX_THRUST_TARGET} N"),
         )?;
         if !(1..=MAX_BLADES).contains(&self.blades) {
             return Err(ModelError(format!(
@@ -289,8 +289,18 @@ impl Parameters {
             inflow: match f.inflow {
                 // Pitt–Peters hands the blades its state as the external (ν0, νs, νc).
                 InflowKind::External | InflowKind::PittPeters => InflowModel::External,
+                // Under trim the uniform inflow is the trimmed thrust's (the rotor carries
+                // trim.thrust_target); else the gross weight's (Eq. 24).
                 _ => InflowModel::Uniform {
-                    vh: crate::aero::hover_inflow(self.gross_weight, self.rho, self.disk_area),
+                    vh: crate::aero::hover_inflow(
+                        if f.trim == TrimMode::ThrustAndMoments {
+                            f.thrust_target.abs()
+                        } else {
+                            self.gross_weight
+                        },
+                        self.rho,
+                        self.disk_area,
+                    ),
                 },
             },
             lag_damping: f.lag_damping,

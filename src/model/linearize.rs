@@ -168,6 +168,13 @@ impl Model {
                 "samples = {samples}: must lie in 1..={MAX_SAMPLES}"
             )));
         }
+        if samples > 1 && self.params.omega <= 0.0 {
+            return Err(ModelError(format!(
+                "samples = {samples}: an azimuth average needs a turning rotor (rotor.omega = \
+                 {}); ask for one sample",
+                self.params.omega
+            )));
+        }
         let gets: Vec<variables::OutputGet> = OUTPUTS
             .iter()
             .map(|name| match variables::by_name(name).map(|v| v.access) {
@@ -179,11 +186,7 @@ impl Model {
         let nx = slots.len();
         let mut sum: Option<[DMatrix<f64>; 4]> = None;
         let mut model = self.clone();
-        let dt = if self.params.omega > 0.0 {
-            TAU / self.params.omega / samples as f64
-        } else {
-            0.0
-        };
+        let dt = TAU / self.params.omega / samples as f64;
         for j in 0..samples {
             if j > 0 {
                 model.step(dt)?;

@@ -201,19 +201,24 @@ struct Reported {
 impl Model {
     /// Initialize: section analysis, closed-form frequencies, inflow and trim.
     pub fn new(params: Parameters, inputs: Inputs, start_time: f64) -> Result<Model, ModelError> {
-        Self::new_of_kind(params, inputs, start_time, None)
+        Self::new_of_kind(params, inputs, start_time, None, None)
     }
 
     /// Rebuild a model of a known response kind (`flight`: the forward-flight response), as
     /// an FMU state restores it: the kind chosen at the original initialization, whatever the
     /// inputs the rebuild starts from.
+    ///
+    /// `trim`: the trimmed controls the model ran with (`Derived::trim`), taken as they are
+    /// instead of solving the trim again (a restore reproduces the controls of a trim solved
+    /// at another time, after a rotor-speed change, exactly; and costs no trim).
     pub fn rebuild(
         params: Parameters,
         inputs: Inputs,
         start_time: f64,
         flight: bool,
+        trim: Option<[f64; 3]>,
     ) -> Result<Model, ModelError> {
-        Self::new_of_kind(params, inputs, start_time, Some(flight))
+        Self::new_of_kind(params, inputs, start_time, Some(flight), trim)
     }
 
     /// Whether the forward-flight response is the one in use.
@@ -226,6 +231,7 @@ impl Model {
         inputs: Inputs,
         start_time: f64,
         kind: Option<bool>,
+        trim: Option<[f64; 3]>,
     ) -> Result<Model, ModelError> {
         params.validate()?;
         validate_inputs(&inputs)?;
@@ -265,8 +271,13 @@ impl Model {
             model.check_response_takes(&inputs, &Inputs::ZERO)?;
             model.apply_inputs();
         }
-        if model.trims() {
-            model.trim_rotor(true)?;
+        match (model.trims(), trim) {
+            (true, Some(c)) => {
+                model.derived.trim = c;
+                model.apply_inputs();
+            }
+            (true, None) => model.trim_rotor(true)?,
+            (false, _) => {}
         }
         Ok(model)
     }
@@ -578,7 +589,13 @@ impl Model {
         if norm == 0.0 {
             return vec![0.0; eval(self).len()];
         }
-        let delta = 1e-2 / norm;
+        // The step: 1e-2 along the seed; 1e-4 when an inflow state is a known (ours: ν0 of a
+        // rotor in forward flight is ~0.01, and a step of its size would cross the kink of
+        // |λ| in the wake skew X = μ/(V_T + |λ|)).
+        let inflow = knowns
+            .iter()
+            .any(|k| matches!(k, Known::State(s) if matches!(states::slot(*s), Slot::Inflow(_))));
+        let delta = if inflow { 1e-4 } else { 1e-2 } / norm;
         let at = |eps: f64| {
             let mut m = self.clone();
             let mut inputs = m.inputs;

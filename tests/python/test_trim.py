@@ -45,13 +45,14 @@ CONTROLS = ["trim.collective", "trim.cyclic_cos", "trim.cyclic_sin"]
 
 
 def test_hover_trim_collective_is_the_blade_element_closed_form():
-    """Four rigid blades hinged at 0.3 m, uniform inflow (v from the gross weight, Eq. 24):
+    """Four rigid blades hinged at 0.3 m, uniform inflow (under trim v = sqrt(T*/(2 rho A_d)),
+    momentum theory of the trimmed thrust):
     the trimmed pitch base + trim.collective against the closed form T(theta) = T*, linear
     in theta, solved here; the cyclics vanish by symmetry. Bound 1e-5, the blades' residual
     elasticity (as test_rotor's hover thrust; measured in the printout)."""
     r0, length = 0.3, start("blade.length")
     big_r = r0 + length
-    v = math.sqrt(start("aero.gross_weight") / (2 * RHO * start("aero.disk_area")))
+    v = math.sqrt(THRUST / (2 * RHO * start("aero.disk_area")))
     sv = rigid_rotor(**{"hinge.offset": r0, "trim.mode": 2, "trim.thrust_target": THRUST})
     r = simulate_fmu(FMU_PATH, stop_time=1e-3, step_size=1e-3, start_values=sv,
                      output=CONTROLS + ["rotor.thrust"])
@@ -162,4 +163,44 @@ def test_trimmed_controls_survive_an_fmu_state_and_are_zero_without_trim(lib):
     assert other.do_step(0.0, 1e-3) == OK
     assert other.get_real("blade[2].tip.w")[1] == w1
     other.free()
+    inst.free()
+
+
+def test_rotor_speed_change_retrims_and_an_fmu_state_restores_it_exactly(lib):
+    """A rotor.omega change at a communication point solves the controls again (they move)
+    and keeps the blades' state; an FMU state taken after it restores the same controls and
+    the same next step in a second instance (the controls travel in the state, not solved
+    again at another time). A speed with no trim is refused naming rotor.omega, and the
+    instance goes on as before it."""
+    inst = configured(lib, CS, [("hub.velocity[1]", 40.0), ("trim.thrust_target", THRUST),
+                                ("aero.V_inf", 0.0)],
+                      [("rotor.blades", 4), ("trim.mode", 2), ("solver.modes", 4)])
+    assert inst.exit_init() == OK
+    t = 0.0
+    for _ in range(37):
+        assert inst.do_step(t, 1e-3) == OK
+        t += 1e-3
+    before = [inst.get_real(n)[1] for n in CONTROLS]
+    omega = inst.get_real("rotor.omega")[1]
+    assert inst.set_real("rotor.omega", 1.02 * omega) == OK
+    after = [inst.get_real(n)[1] for n in CONTROLS]
+    assert all(abs(a - b) > 1e-6 for a, b in zip(after, before)), (before, after)
+    blob = _serialized(inst)
+    assert inst.do_step(t, 1e-3) == OK
+    want = [inst.get_real(n)[1] for n in ("rotor.thrust", "blade[3].tip.w", "hub.moment[2]")]
+    other = Instance(lib, kind=CS, name="restored")
+    back = c_void_p()
+    assert lib.fmi2DeSerializeFMUstate(other.c, blob, len(blob), byref(back)) == OK
+    assert lib.fmi2SetFMUstate(other.c, back) == OK
+    lib.fmi2FreeFMUstate(other.c, byref(back))
+    assert [other.get_real(n)[1] for n in CONTROLS] == after
+    assert other.do_step(t, 1e-3) == OK
+    got = [other.get_real(n)[1] for n in ("rotor.thrust", "blade[3].tip.w", "hub.moment[2]")]
+    assert got == want, (got, want)
+    other.free()
+    # No trim at a quarter of the speed: refused, named, and nothing moved.
+    mark = inst.log.mark()
+    expect_error(inst, mark, inst.set_real("rotor.omega", 0.25 * omega), "rotor.omega = ")
+    assert [inst.get_real(n)[1] for n in CONTROLS] == after
+    assert inst.get_real("rotor.omega")[1] == 1.02 * omega
     inst.free()

@@ -36,7 +36,7 @@ pub(super) fn variables(t: &mut Table) {
     t.real(
         "trim.thrust_target",
         "N",
-        "rotor thrust T* the trim solves for (all rotor.blades blades; default the default aero.gross_weight)",
+        "rotor thrust T* the trim solves for (all rotor.blades blades; default the default aero.gross_weight); under trim the uniform inflow is this thrust's, sqrt(T*/(2 rho A_d))",
         |p| p.flight.thrust_target,
         |p, v| p.flight.thrust_target = v,
     );
