@@ -1,7 +1,17 @@
 //! Links the cdylib (the FMU's binary) against a GLIBC_2.28 floor: every reference to the
 //! symbols src/fmi/glibc.rs lists goes to its `__wrap_` function there (see that file).
+//!
+//! And computes the model description's GUID at build time (issue 14), `RB_GUID`: FNV-1a
+//! hashes of every source file under src/ (path and contents, in sorted order) and the
+//! package version. The model description is a function of those sources alone, so the GUID
+//! changes whenever the description can; an fmi2Instantiate after a library load no longer
+//! renders the description to hash it (about 8 ms).
+use std::path::{Path, PathBuf};
+
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
+    println!("cargo:rerun-if-changed=src");
+    println!("cargo:rustc-env=RB_GUID={}", source_guid());
     let target_os = std::env::var("CARGO_CFG_TARGET_OS").unwrap_or_default();
     let target_env = std::env::var("CARGO_CFG_TARGET_ENV").unwrap_or_default();
     let arch = std::env::var("CARGO_CFG_TARGET_ARCH").unwrap_or_default();
@@ -26,3 +36,53 @@ const WRAPPED: [&str; 11] = [
     "fstat64",
     "gettid",
 ];
+
+/// FNV-1a, 64 bits, from `seed` (the same function as src/fmi/description.rs's `fnv1a`).
+fn fnv1a(bytes: &[u8], seed: u64) -> u64 {
+    let mut h = 0xcbf2_9ce4_8422_2325u64 ^ seed;
+    for &b in bytes {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0100_0000_01b3);
+    }
+    h
+}
+
+fn sources(dir: &Path, out: &mut Vec<PathBuf>) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for e in entries.flatten() {
+        let p = e.path();
+        if p.is_dir() {
+            sources(&p, out);
+        } else {
+            out.push(p);
+        }
+    }
+}
+
+/// The GUID of the sources, `{8-4-4-4-12}` hexadecimal.
+fn source_guid() -> String {
+    let root = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").expect("cargo sets it"));
+    let mut files = Vec::new();
+    sources(&root.join("src"), &mut files);
+    files.sort();
+    let mut text = std::env::var("CARGO_PKG_VERSION").unwrap_or_default().into_bytes();
+    for f in &files {
+        let rel = f.strip_prefix(&root).unwrap_or(f);
+        text.extend_from_slice(rel.to_string_lossy().as_bytes());
+        text.push(0);
+        text.extend_from_slice(&std::fs::read(f).unwrap_or_default());
+        text.push(0);
+    }
+    let a = fnv1a(&text, 0);
+    let b = fnv1a(&text, 0x9e37_79b9_7f4a_7c15);
+    format!(
+        "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
+        a >> 32,
+        (a >> 16) & 0xffff,
+        a & 0xffff,
+        b >> 48,
+        b & 0xffff_ffff_ffff
+    )
+}

@@ -5,7 +5,6 @@
 
 use crate::model::variables::{self, Causality, Value, Variability, Variable};
 use serde::Serialize;
-use std::sync::OnceLock;
 
 /// The model identifier (shared library name, function prefix-free build).
 pub const MODEL_IDENTIFIER: &str = "RotorBlade";
@@ -540,28 +539,11 @@ pub(crate) fn fnv1a(bytes: &[u8], seed: u64) -> u64 {
     h
 }
 
-/// The GUID of this build's model description: a hash of the description rendered with an
-/// empty GUID. Only the GUID is kept (the FMU checks it at every fmi2Instantiate); the text is
-/// dropped, so a host that loads and unloads the library (fmpy's simulate_fmu in a sweep) keeps
-/// less of it.
+/// The GUID of this build's model description, computed at build time (build.rs, issue 14):
+/// a hash of the sources the description is generated from, so it changes whenever the
+/// description can, and no fmi2Instantiate renders the description to hash it.
 pub fn guid() -> &'static str {
-    // Kept inline (38 bytes, no heap): a static's heap block would outlive an unload.
-    static GUID: OnceLock<[u8; 38]> = OnceLock::new();
-    let bytes = GUID.get_or_init(|| {
-        let skeleton = render("");
-        let a = fnv1a(skeleton.as_bytes(), 0);
-        let b = fnv1a(skeleton.as_bytes(), 0x9e3779b97f4a7c15);
-        let text = format!(
-            "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
-            a >> 32,
-            (a >> 16) & 0xffff,
-            a & 0xffff,
-            b >> 48,
-            b & 0xffff_ffff_ffff
-        );
-        text.as_bytes().try_into().expect("a GUID is 38 characters")
-    });
-    std::str::from_utf8(bytes).expect("ASCII")
+    env!("RB_GUID")
 }
 
 /// modelDescription.xml (rendered on each call: for the packager and the tests).
