@@ -51,6 +51,8 @@ static struct {
 static char guid[128];
 static char resources[4200];
 static fmi2ValueReference vr_tip_w, vr_omega, vr_layup, vr_elements;
+/* The whole-rotor case (issue 13). */
+static fmi2ValueReference vr_blades, vr_velocity, vr_cyclic_sin, vr_v_inf, vr_thrust;
 
 /* Errors the test provokes on purpose are counted, not printed. */
 static int expected_errors;
@@ -131,6 +133,11 @@ static void load(const char *dir) {
     vr_omega = find_vr(xml, "rotor.omega");
     vr_layup = find_vr(xml, "shell.layup");
     vr_elements = find_vr(xml, "solver.elements");
+    vr_blades = find_vr(xml, "rotor.blades");
+    vr_velocity = find_vr(xml, "hub.velocity[1]");
+    vr_cyclic_sin = find_vr(xml, "rotor.cyclic_sin");
+    vr_v_inf = find_vr(xml, "aero.V_inf");
+    vr_thrust = find_vr(xml, "rotor.thrust");
     free(xml);
 
     snprintf(resources, sizeof resources, "file://%s/resources", dir);
@@ -228,6 +235,39 @@ static int series(double stop, double h) {
         printf("%.17g %.17g\n", (double)k * h, w[k]);
     }
     free(w);
+    return 0;
+}
+
+/* The whole rotor in one instance: rotor.blades, hub.velocity[1] and rotor.cyclic_sin set
+ * before initialization (aero.V_inf = 0), then rotor.thrust after initialization and after
+ * each step of h, one "t value" line each. */
+static int rotor(double stop, double h, int blades, double velocity, double cyclic_sin) {
+    long n = steps(stop, h);
+    fmi2Component c =
+        F.instantiate("rotor", fmi2CoSimulation, guid, resources, &callbacks, fmi2False, fmi2False);
+    if (!c) {
+        fprintf(stderr, "fmi2Instantiate failed\n");
+        return 1;
+    }
+    fmi2Integer nb = blades;
+    fmi2Real v_inf = 0.0;
+    CHECK(F.set_integer(c, &vr_blades, 1, &nb));
+    CHECK(F.set_real(c, &vr_velocity, 1, &velocity));
+    CHECK(F.set_real(c, &vr_cyclic_sin, 1, &cyclic_sin));
+    CHECK(F.set_real(c, &vr_v_inf, 1, &v_inf));
+    CHECK(F.setup_experiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0));
+    CHECK(F.enter_init(c));
+    CHECK(F.exit_init(c));
+    fmi2Real y;
+    CHECK(F.get_real(c, &vr_thrust, 1, &y));
+    printf("%.17g %.17g\n", 0.0, y);
+    for (long k = 0; k < n; ++k) {
+        CHECK(F.do_step(c, (double)k * h, h, fmi2True));
+        CHECK(F.get_real(c, &vr_thrust, 1, &y));
+        printf("%.17g %.17g\n", (double)(k + 1) * h, y);
+    }
+    CHECK(F.terminate(c));
+    F.free_instance(c);
     return 0;
 }
 
@@ -396,7 +436,7 @@ static int reload(const char *dir, int n, int warm) {
 
 int main(int argc, char **argv) {
     if (argc < 3) {
-        fprintf(stderr, "usage: %s DIR series|cycles|long|threads|reload ...\n", argv[0]);
+        fprintf(stderr, "usage: %s DIR series|cycles|long|threads|reload|rotor ...\n", argv[0]);
         return 2;
     }
     load(argv[1]);
@@ -425,6 +465,8 @@ int main(int argc, char **argv) {
             printf("long steps %ld tip.w %.17g\n", n, w[n]);
         }
         free(w);
+    } else if (strcmp(mode, "rotor") == 0 && argc > 7) {
+        rc = rotor(atof(argv[3]), atof(argv[4]), atoi(argv[5]), atof(argv[6]), atof(argv[7]));
     } else if (strcmp(mode, "reload") == 0) {
         rc = reload(argv[1], argc > 3 ? atoi(argv[3]) : 1000, argc > 4 ? atoi(argv[4]) : 20);
     } else if (strcmp(mode, "threads") == 0) {

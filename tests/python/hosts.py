@@ -206,6 +206,18 @@ def c_host(fmi_host, unzipdir):
     return data[:, 0], data[:, 1]
 
 
+def c_host_rotor(fmi_host, unzipdir):
+    """The rotor case (ROTOR) through tests/c/fmi_host.c's `rotor` mode."""
+    out = subprocess.run([fmi_host, unzipdir, "rotor", str(ROTOR_STOP), str(STEP),
+                          str(ROTOR["rotor.blades"]), str(ROTOR["hub.velocity[1]"]),
+                          str(ROTOR["rotor.cyclic_sin"])],
+                         capture_output=True, text=True, timeout=120, check=False)
+    if out.returncode != 0:
+        raise RuntimeError(f"fmi_host rotor failed ({out.returncode}): {out.stderr}")
+    data = np.loadtxt(out.stdout.splitlines())
+    return data[:, 0], data[:, 1]
+
+
 HOSTS = {"fmpy_cs": fmpy_cs, "fmpy_me": fmpy_me, "libcosim": libcosim, "ecos": ecos,
          "libcosim_initial": libcosim_initial, "fmpy_cs_rotor": fmpy_cs_rotor,
          "libcosim_rotor": libcosim_rotor, "ecos_rotor": ecos_rotor}

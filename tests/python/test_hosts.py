@@ -142,3 +142,13 @@ def test_cosimulation_host_agrees_with_fmpy_on_the_four_blade_rotor(host, fmu_pa
     worst = float(np.abs(y - y_ref[k]).max() / np.abs(y_ref).max())
     print(f"\n{host}, four-blade rotor: {worst:.1e} of the peak thrust")
     assert worst <= CS_AGREEMENT
+
+
+def test_c_host_agrees_with_fmpy_on_the_four_blade_rotor(fmi_host, fmu_dir, rotor_reference):
+    """The rotor case through the plain-C FMI host: rotor.thrust to 1e-9 of its peak."""
+    t, y = hosts.c_host_rotor(fmi_host, fmu_dir)
+    t_ref, y_ref = rotor_reference
+    assert len(t) == len(t_ref)
+    worst = float(np.abs(y - y_ref).max() / np.abs(y_ref).max())
+    print(f"\nC host, four-blade rotor: {worst:.1e} of the peak thrust")
+    assert worst <= CS_AGREEMENT
