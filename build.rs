@@ -67,7 +67,9 @@ fn source_guid() -> String {
     let mut files = Vec::new();
     sources(&root.join("src"), &mut files);
     files.sort();
-    let mut text = std::env::var("CARGO_PKG_VERSION").unwrap_or_default().into_bytes();
+    let mut text = std::env::var("CARGO_PKG_VERSION")
+        .unwrap_or_default()
+        .into_bytes();
     for f in &files {
         let rel = f.strip_prefix(&root).unwrap_or(f);
         text.extend_from_slice(rel.to_string_lossy().as_bytes());

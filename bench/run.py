@@ -552,6 +552,8 @@ def report(results):
     row("Rust    Model::new now / before", f"{ratio:.2f} x", "", "<= 0.5 x", ratio <= 0.5)
     rrow("Rust    Model::new + every reported mode read (lazy solve)",
          rust_find(rs, "init_phase", name="Model::new + every reported mode read"))
+    rrow("Rust    Model::new while an equal model is alive (modes shared)",
+         rust_find(rs, "init_phase", name="while an equal model is alive"))
     rrow("Rust  Model::new, 200 elements", rust_find(rs, "init", elements=200, modes=10))
     for n in (10, 30):
         rrow(f"Rust  step(1 ms) + outputs(), {n} modes", rust_find(rs, "step", elements=40, modes=n))

@@ -215,6 +215,30 @@ fn bench_phases(h: &mut Harness, dt: f64) {
     h.run("init_phase", "section analysis".into(), (e, n), || {
         black_box(black_box(&p.section).analyse().expect("section"));
     });
+    // First, with no other model alive (nothing shared):
+    // What a host pays that reads every reported frequency: the lazy solve of the
+    // reported modes on top of Model::new (issue 14).
+    h.run(
+        "init_phase",
+        "Model::new + every reported mode read".into(),
+        (e, n),
+        || {
+            let m = model(e, n);
+            black_box(m.reported_modes().map(|r| r.len()));
+        },
+    );
+    // A second instance of the same blade while the first is alive: the modes are shared
+    // (issue 14), the eigenproblem not solved again.
+    let alive = model(e, n);
+    h.run(
+        "init_phase",
+        "Model::new while an equal model is alive (shared modes)".into(),
+        (e, n),
+        || {
+            black_box(model(e, n));
+        },
+    );
+    drop(alive);
     let reference = model(e, n);
     let section = reference.derived().section;
     let pitch = reference.derived().pitch_trim;
@@ -228,7 +252,7 @@ fn bench_phases(h: &mut Harness, dt: f64) {
         },
     );
     let fe = FeModel::assemble(&beam, &config).expect("fe");
-    let solved = reference.reported_modes().map_or(n as usize, |m| m.len());
+    let solved = rotorblade::model::variables::MAX_MODES.min(fe.n_dofs());
     for k in [n as usize, solved] {
         h.run(
             "init_phase",
@@ -239,17 +263,6 @@ fn bench_phases(h: &mut Harness, dt: f64) {
             },
         );
     }
-    // What a host pays that reads every reported frequency: the lazy solve of the
-    // reported modes on top of Model::new (issue 14).
-    h.run(
-        "init_phase",
-        "Model::new + every reported mode read".into(),
-        (e, n),
-        || {
-            let m = model(e, n);
-            black_box(m.reported_modes().map(|r| r.len()));
-        },
-    );
     // How the eigenproblem grows with the mesh (Lanczos on the banded pencil).
     for elements in [200, 400] {
         let fine = model(elements, n);

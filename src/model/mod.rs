@@ -12,6 +12,7 @@ pub mod input;
 pub mod linearize;
 mod parameters;
 mod rotor;
+mod shared;
 pub mod states;
 mod trim;
 pub mod variables;
@@ -137,6 +138,14 @@ pub struct Model {
     spare: Vec<f64>,
 }
 
+impl Drop for Model {
+    /// The shared finite-element model and modes leave the process's cache with the last
+    /// model that holds them ([`shared::release`]).
+    fn drop(&mut self) {
+        shared::release(&self.fe);
+    }
+}
+
 /// The model's outputs: blade 1's ([`crate::response::Outputs`], with the hub loads summed
 /// over the rotor's blades) and the rotor's; blade 1's fields are read through it as its own
 /// (`Deref`). Kept apart so that the blade-level computations copy only a blade's fields.
@@ -193,15 +202,15 @@ fn modes_to_report(params: &Parameters, n_dofs: usize) -> usize {
 /// model they are of is immutable; a rotor-speed change starts a new one).
 #[derive(Debug, Default)]
 struct Reported {
-    /// The reported modes when more than the kept ones (None: the kept ones are all of
-    /// them; Err: the larger eigenproblem failed, reported as NaN).
-    modes: OnceLock<Option<Result<Modes, String>>>,
+    /// The reported modes when more than the kept ones (Err: the larger eigenproblem
+    /// failed, reported as NaN).
+    modes: OnceLock<Result<Arc<Modes>, String>>,
 }
 
 impl Model {
     /// Initialize: section analysis, closed-form frequencies, inflow and trim.
     pub fn new(params: Parameters, inputs: Inputs, start_time: f64) -> Result<Model, ModelError> {
-        Self::new_of_kind(params, inputs, start_time, None, None)
+        Self::new_of_kind(params, inputs, start_time, None, None).inspect_err(|_| shared::prune())
     }
 
     /// Rebuild a model of a known response kind (`flight`: the forward-flight response), as
@@ -219,6 +228,7 @@ impl Model {
         trim: Option<[f64; 3]>,
     ) -> Result<Model, ModelError> {
         Self::new_of_kind(params, inputs, start_time, Some(flight), trim)
+            .inspect_err(|_| shared::prune())
     }
 
     /// Whether the forward-flight response is the one in use.
@@ -255,8 +265,8 @@ impl Model {
             inputs,
             trim_inputs: inputs,
             derived,
-            fe: Arc::new(fe),
-            modes: Arc::new(modes),
+            fe,
+            modes,
             reported: Arc::default(),
             blade,
             inflow,
@@ -404,7 +414,7 @@ impl Model {
         section: SectionProperties,
         inputs: &Inputs,
         blade: Option<&BladeFile>,
-    ) -> Result<(Derived, FeModel, Modes), ModelError> {
+    ) -> Result<(Derived, Arc<FeModel>, Arc<Modes>), ModelError> {
         let paper = params.paper_frequencies(&section, params.omega);
         let inflow_hover = aero::hover_inflow(params.gross_weight, params.rho, params.disk_area);
         let trim = params.blade_element().trim_pitch(
@@ -430,7 +440,9 @@ impl Model {
                 params.elements
             )));
         }
-        let modes = Modes::solve(&fe, modes_to_solve(params, fe.n_dofs()))?;
+        let n = modes_to_solve(params, fe.n_dofs());
+        let fe = Arc::new(fe);
+        let modes = shared::modes(&fe, n)?;
         let derived = Derived {
             section,
             paper,
@@ -475,9 +487,10 @@ impl Model {
         }
         self.reported
             .modes
-            .get_or_init(|| Some(Modes::solve(&self.fe, want).map_err(|e| e.to_string())))
+            .get_or_init(|| shared::modes(&self.fe, want).map_err(|e| e.to_string()))
             .as_ref()
-            .and_then(|r| r.as_ref().ok())
+            .ok()
+            .map(|m| &**m)
     }
 
     /// The first three FE frequencies of `kind` at Ω among the reported modes, Hz (NaN if
@@ -684,8 +697,10 @@ impl Model {
             d.reset_stepper();
         }
         self.derived = derived;
-        self.fe = Arc::new(fe);
-        self.modes = Arc::new(modes);
+        let old_fe = std::mem::replace(&mut self.fe, fe);
+        shared::release(&old_fe);
+        drop(old_fe);
+        self.modes = modes;
         self.reported = Arc::default();
         self.extras = extras;
         self.params = params;
