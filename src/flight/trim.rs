@@ -34,7 +34,7 @@ use super::pitt_peters::rate;
 use super::rotor::{condition, with_inflow};
 use crate::model::{Input, Inputs};
 use crate::numeric::lawson::Lawson4;
-use crate::numeric::newton::{self, Failure};
+use crate::numeric::newton::{self, Failure, norm as max_abs};
 use crate::response::ResponseError;
 use std::f64::consts::{PI, TAU};
 
@@ -358,17 +358,6 @@ pub fn solve<M: Fn(&FlightResponse, f64) -> Sample>(
         loads: [nb_f * m.thrust, nb_f * m.roll, nb_f * m.pitch],
         iterations: total.0,
         jacobians: total.1,
-    })
-}
-
-/// ‖v‖∞ (NaN if any entry is).
-fn max_abs(v: &[f64]) -> f64 {
-    v.iter().fold(0.0f64, |a, x| {
-        if x.is_nan() || a.is_nan() {
-            f64::NAN
-        } else {
-            a.max(x.abs())
-        }
     })
 }
 

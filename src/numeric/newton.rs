@@ -60,7 +60,7 @@ const BACKTRACKS: usize = 8;
 
 /// ‖v‖∞, NaN if any entry is (`f64::max` alone would drop it and call a NaN residual
 /// converged).
-fn norm(v: &[f64]) -> f64 {
+pub(crate) fn norm(v: &[f64]) -> f64 {
     v.iter().fold(0.0f64, |a, x| {
         if x.is_nan() || a.is_nan() {
             f64::NAN
