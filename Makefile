@@ -123,7 +123,8 @@ docs:
 # needs the FMU, the in-process Rust harness (src/bin/rotorblade-bench.rs, built with the FMU),
 # the C host benchmark (tests/c/bench.c, on the time-domain C API), the trivial reference
 # FMU (bench/trivial, built against the FMI 2 headers fmpy ships) and the FMI-path benchmark
-# (bench/fmi_bench.c: the FMU binary through fmi2DoStep/fmi2GetReal). See bench/README.md.
+# (bench/fmi_bench.c: the FMU binary through fmi2DoStep/fmi2GetReal), and the hand-written
+# floor of the hover step's arithmetic (bench/floor.c). See bench/README.md.
 BENCH_DIR := target/bench
 bench: venv fmu
 	$(CC) $(CFLAGS_C) -o target/c_bench tests/c/bench.c $(C_LINK)
@@ -134,6 +135,7 @@ bench: venv fmu
 	    -I"$$($(PY) -c 'import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), "c-code"))')" \
 	    -o $(BENCH_DIR)/$$1.so bench/trivial/trivial.c || exit 1; done
 	$(PY) bench/trivial/package.py $(BENCH_DIR) $(BENCH_DIR)/Trivial.so $(BENCH_DIR)/TrivialAny.so fmu/RotorBlade.fmu
+	$(CC) -std=c11 -Wall -Wextra -Werror -O3 -o $(BENCH_DIR)/floor bench/floor.c -lm
 	$(CC) -std=c11 -Wall -Wextra -Werror -O2 -I"$(FMI_HEADERS)" -o $(BENCH_DIR)/fmi_bench \
 	    bench/fmi_bench.c -ldl -lm
 	$(CC) -std=c11 -Wall -Wextra -Werror -O2 \

@@ -60,6 +60,7 @@ C_BENCH = ROOT / "target" / "c_bench"
 FMI_BENCH = ROOT / "target" / "bench" / "fmi_bench"
 # The per-step FMI path of issue 14 (bench/fmi_getreal_bench.c): one call of 7 vs 7 calls.
 FMI_GETREAL_BENCH = ROOT / "target" / "bench" / "fmi_getreal_bench"
+FLOOR = ROOT / "target" / "bench" / "floor"
 # The real blade of part 5: BModes certification blade 1 (21 stations, non-uniform), its main
 # .bmi file, as the FMU ships it under resources/ (and, absolute, for the C API).
 REAL_BLADE = "blades/certtest01_nonunif_blade/Test01_nonunif_blade.bmi"
@@ -76,6 +77,8 @@ TARGETS = {
     "fmpy_ratio": 1.2,  # fmpy end-to-end against the trivial FMU
     "scipy_speedup": 1000.0,  # SciPy time / C-host time at equal accuracy
     "init_ms": 5.0,  # Model::new at the default mesh
+    "floor_fmi": 1.5,  # FMI step + one fmi2GetReal of the outputs / the hand-written floor
+    "floor_native": 1.2,  # native C API step + outputs / the hand-written floor
     "per_vr_ratio": 1.3,  # issue 14: seven fmi2GetReal(1) / one fmi2GetReal(7), with fmi2DoStep
 }
 
@@ -208,6 +211,17 @@ def fmi_path(quick):
     out["per_vr_ratio_min"] = rb["per_vr_ns_min"] / rb["one_call_ns_min"]
     out["one_call_over_trivial_min"] = rb["one_call_ns_min"] / out["Trivial"]["one_call_ns_min"]
     return out
+
+
+def floor(quick):
+    """bench/floor.c: the hover step's arithmetic written by hand (issue 14's floor)."""
+    if not FLOOR.exists():
+        return {"available": False, "why": f"{FLOOR} was not built (make bench builds it)"}
+    r = subprocess.run([str(FLOOR), "100000" if quick else "1000000", "5"], capture_output=True,
+                       text=True)
+    if r.returncode != 0:
+        return {"available": False, "why": f"floor failed: {r.stderr.strip()}"}
+    return {"available": True, **json.loads(r.stdout)}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -597,6 +611,17 @@ def report(results):
             fmt_ns(tr["one_call_ns_median"]))
         row("FMI    ratio RotorBlade one call / trivial", f"{fp['one_call_over_trivial_min']:.2f} x",
             f"{rb['one_call_ns_median'] / tr['one_call_ns_median']:.2f} x")
+        fl = results.get("floor", {})
+        if fl.get("available"):
+            row("Floor hand-written C of the hover step's arithmetic (bench/floor.c)",
+                fmt_ns(fl["ns_per_step_min"]), fmt_ns(fl["ns_per_step"]))
+            ratio = rb["one_call_ns_min"] / fl["ns_per_step_min"]
+            row("FMI    ratio one call of the outputs / floor", f"{ratio:.2f} x", "",
+                f"<= {TARGETS['floor_fmi']:g} x", ratio <= TARGETS["floor_fmi"])
+            if c["available"]:
+                native = c["modes_10"]["ns_per_step_min"] / fl["ns_per_step_min"]
+                row("C host ratio native step + outputs / floor", f"{native:.2f} x", "",
+                    f"<= {TARGETS['floor_native']:g} x", native <= TARGETS["floor_native"])
     else:
         row("FMI  fmi2DoStep + fmi2GetReal", "unavailable", "")
     e2e, e2m = fm["end_to_end_s"], fm["end_to_end_min_s"]
@@ -672,8 +697,8 @@ def report(results):
             ini = rust_find(rs, "init", elements=40, modes=mods[i])
             right = f"      {mods[i]:>5} {fmt_ns(st['min_ns']):>13} {fmt_ns(ini['min_ns']):>11}"
         add(left + right)
-    add("  (left: 10 modes kept; right: 40 elements. Model::new always solves 40 modes,")
-    add("   the modes.frequency[1..40] it reports.)")
+    add("  (left: 10 modes kept; right: 40 elements. Model::new solves the kept modes only;")
+    add("   the rest of modes.frequency[1..40] is solved on first read, issue 14.)")
     add("")
     add("Model::new at the default mesh, by phase (Rust, best of samples)")
     total = init40["min_ns"]
@@ -807,6 +832,7 @@ def main():
     results["c_host"] = c_host(args.quick)
     results["fmi_real"] = fmi_real(args.quick)
     results["fmi_path"] = fmi_path(args.quick)
+    results["floor"] = floor(args.quick)
     repeats = 3 if args.quick else 5
     log("[fmpy] simulate_fmu, RotorBlade and trivial, interleaved")
     results["fmpy"] = fmpy_bench(repeats)
