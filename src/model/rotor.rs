@@ -108,25 +108,25 @@ impl Model {
         Ok(())
     }
 
-    /// Blade `k`'s order-0 outputs at the current time (its hub loads its own).
-    fn blade_outputs(&self, k: usize) -> crate::response::Outputs {
+    /// Blade `k`'s order-0 outputs at the current time (its hub loads its own), into `o`
+    /// (every field).
+    fn blade_outputs_into(&self, k: usize, o: &mut crate::response::Outputs) {
         let t = self.time;
         match &self.blades[k] {
             Dynamics::Paper(r) => {
-                let mut o = r.output_derivatives(t, 0);
+                r.output_derivatives_into(t, 0, o);
                 let a = r.azimuth_carrier();
                 let sc = (a.t == t).then_some((a.sin, a.cos));
-                dynamics::complete_paper(&mut o, &self.extras_of(k), r.load_inputs(), t, sc);
-                o
+                dynamics::complete_paper(o, &self.extras_of(k), r.load_inputs(), t, sc);
             }
             Dynamics::Flight(f) => {
                 let psi = self.params.omega * t + self.extras_of(k).azimuth0;
-                dynamics::complete_flight(
+                *o = dynamics::complete_flight(
                     &f.outputs(t),
                     psi,
                     self.extras.root_offset,
                     self.params.flight.clockwise,
-                )
+                );
             }
         }
     }
@@ -134,7 +134,7 @@ impl Model {
     /// The order-0 outputs of the whole rotor into `out`: blade 1's own fields, the hub loads
     /// summed over the blades, the rotor's outputs (every field written, in place).
     pub(super) fn rotor_outputs_into(&self, out: &mut Outputs) {
-        out.blade = self.blade_outputs(0);
+        self.blade_outputs_into(0, &mut out.blade);
         let r0 = self.extras.root_offset;
         let o = &mut out.blade;
         let r = &mut out.rotor;
@@ -144,8 +144,9 @@ impl Model {
         let n = self.blades.len();
         let mut sc = [(0.0, 0.0); crate::response::MAX_BLADES];
         sc[0] = self.azimuth_sc(0, o);
+        let mut b = crate::response::Outputs::default();
         for (k, sck) in sc.iter_mut().enumerate().take(n).skip(1) {
-            let b = self.blade_outputs(k);
+            self.blade_outputs_into(k, &mut b);
             r.blade[k] = BladeOutputs::of(&b);
             for j in 0..3 {
                 o.hub_force[j] += b.hub_force[j];

@@ -1050,13 +1050,21 @@ impl Response {
     /// their rates; `order` ≤ 3), exact: every output is a linear functional of qᵢ, q̇ᵢ, q̈ᵢ and of the load coefficients
     /// cₖ(t) and their derivatives (see [`Response::time_derivatives`]).
     pub fn output_derivatives(&self, t: f64, order: usize) -> Outputs {
+        let mut o = Outputs::default();
+        self.output_derivatives_into(t, order, &mut o);
+        o
+    }
+
+    /// [`Response::output_derivatives`] written into `o` (every field; the hover path fills
+    /// the model's output cache in place, no 312-byte struct moved per evaluation).
+    pub fn output_derivatives_into(&self, t: f64, order: usize, o: &mut Outputs) {
         let order = order.min(MAX_ORDER);
         // The folded map holds the inputs: with rates the residual's velocity and
         // acceleration carry the load's own rates, which only the sums include.
         if order == 0 && self.aero.is_none() && !self.interpolated() {
-            self.output_values(t)
+            self.output_values_into(t, o)
         } else {
-            self.output_sums(t, order)
+            *o = self.output_sums(t, order)
         }
     }
 
@@ -1125,7 +1133,7 @@ impl Response {
     }
 
     /// The order-0 outputs without aerodynamic damping through the [`OutputMap`].
-    fn output_values(&self, t: f64) -> Outputs {
+    fn output_values_into(&self, t: f64, o: &mut Outputs) {
         let z = self.z(t);
         let mut y = [0.0; N_OUT];
         for (zj, row) in z.iter().zip(&self.map.z) {
@@ -1149,24 +1157,23 @@ impl Response {
         for k in 0..3 {
             y[4 + k] += root[k];
         }
-        Outputs {
-            tip_w: y[0],
-            tip_w_dot: y[1],
-            tip_theta: y[2],
-            tip_theta_dot: y[3],
-            root_shear: y[4],
-            root_flap_moment: y[5],
-            root_torque: y[6],
-            aero_lift: y[7],
-            pitch: 0.0,
-            ..self.lag_values(&z)
-        }
+        *o = Outputs::default();
+        o.tip_w = y[0];
+        o.tip_w_dot = y[1];
+        o.tip_theta = y[2];
+        o.tip_theta_dot = y[3];
+        o.root_shear = y[4];
+        o.root_flap_moment = y[5];
+        o.root_torque = y[6];
+        o.aero_lift = y[7];
+        self.lag_values_into(&z, o);
     }
 
-    /// The lag outputs through the lag part of the [`OutputMap`] (zero without a lag field).
-    fn lag_values(&self, z: &[f64; 5]) -> Outputs {
+    /// The lag outputs through the lag part of the [`OutputMap`] into `o` (left at zero
+    /// without a lag field).
+    fn lag_values_into(&self, z: &[f64; 5], o: &mut Outputs) {
         if !self.lag {
-            return Outputs::default();
+            return;
         }
         let mut y = [0.0; N_LAG];
         for (zj, row) in z.iter().zip(&self.map.lag_z) {
@@ -1179,13 +1186,10 @@ impl Response {
             y[2] += m.q[0] * q + m.v[0] * v;
             y[3] += m.q[1] * q + m.v[1] * v;
         }
-        Outputs {
-            tip_v: y[0],
-            tip_v_dot: y[1],
-            root_inplane_shear: y[2],
-            root_lag_moment: y[3],
-            ..Outputs::default()
-        }
+        o.tip_v = y[0];
+        o.tip_v_dot = y[1];
+        o.root_inplane_shear = y[2];
+        o.root_lag_moment = y[3];
     }
 
     /// ∫₀ˡ x·xᵏ dx.
@@ -1256,7 +1260,9 @@ mod tests {
             let mut held = m.clone();
             held.set_input_rates(Inputs::ZERO).unwrap();
             let r = held.paper_response().expect("the paper response");
-            let (a, b) = (r.output_values(t), r.output_sums(t, 0));
+            let mut a = super::Outputs::default();
+            r.output_values_into(t, &mut a);
+            let b = r.output_sums(t, 0);
             let pairs = [
                 (a.tip_w, b.tip_w, 0.1),
                 (a.tip_w_dot, b.tip_w_dot, 1.0),
