@@ -2,15 +2,18 @@
 //! symbols src/fmi/glibc.rs lists goes to its `__wrap_` function there (see that file).
 //!
 //! And computes the model description's GUID at build time (issue 14), `RB_GUID`: FNV-1a
-//! hashes of every source file under src/ (path and contents, in sorted order) and the
-//! package version. The model description is a function of those sources alone, so the GUID
-//! changes whenever the description can; an fmi2Instantiate after a library load no longer
-//! renders the description to hash it (about 8 ms).
+//! hashes of every Rust source under src/ (relative path with `/` separators and contents
+//! with line endings normalised, in sorted order), this build script, Cargo.lock (the
+//! serialisation crates' versions) and the package version. The model description is a
+//! function of those alone, so the GUID changes whenever the description can (and, being
+//! conservative, on edits that do not change it); an fmi2Instantiate after a library load no
+//! longer renders the description to hash it (about 8 ms).
 use std::path::{Path, PathBuf};
 
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-changed=src");
+    println!("cargo:rerun-if-changed=Cargo.lock");
     println!("cargo:rustc-env=RB_GUID={}", source_guid());
     let target_os = std::env::var("CARGO_CFG_TARGET_OS").unwrap_or_default();
     let target_env = std::env::var("CARGO_CFG_TARGET_ENV").unwrap_or_default();
@@ -55,10 +58,21 @@ fn sources(dir: &Path, out: &mut Vec<PathBuf>) {
         let p = e.path();
         if p.is_dir() {
             sources(&p, out);
-        } else {
+        } else if p.extension().is_some_and(|x| x == "rs") {
             out.push(p);
         }
     }
+}
+
+/// `bytes` with CRLF line endings as LF (a CRLF checkout hashes as an LF one).
+fn lf(bytes: &[u8]) -> Vec<u8> {
+    let mut out = Vec::with_capacity(bytes.len());
+    for (i, &b) in bytes.iter().enumerate() {
+        if !(b == b'\r' && bytes.get(i + 1) == Some(&b'\n')) {
+            out.push(b);
+        }
+    }
+    out
 }
 
 /// The GUID of the sources, `{8-4-4-4-12}` hexadecimal.
@@ -66,15 +80,23 @@ fn source_guid() -> String {
     let root = PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").expect("cargo sets it"));
     let mut files = Vec::new();
     sources(&root.join("src"), &mut files);
-    files.sort();
+    files.push(root.join("build.rs"));
+    files.push(root.join("Cargo.lock"));
+    let mut named: Vec<(String, PathBuf)> = files
+        .into_iter()
+        .map(|f| {
+            let rel = f.strip_prefix(&root).unwrap_or(&f);
+            (rel.to_string_lossy().replace('\\', "/"), f)
+        })
+        .collect();
+    named.sort();
     let mut text = std::env::var("CARGO_PKG_VERSION")
         .unwrap_or_default()
         .into_bytes();
-    for f in &files {
-        let rel = f.strip_prefix(&root).unwrap_or(f);
-        text.extend_from_slice(rel.to_string_lossy().as_bytes());
+    for (rel, f) in &named {
+        text.extend_from_slice(rel.as_bytes());
         text.push(0);
-        text.extend_from_slice(&std::fs::read(f).unwrap_or_default());
+        text.extend_from_slice(&lf(&std::fs::read(f).unwrap_or_default()));
         text.push(0);
     }
     let a = fnv1a(&text, 0);

@@ -8,14 +8,21 @@
  *     harmonics z = (cos psi, sin psi, cos 2psi, sin 2psi); the state-independent forcing
  *     (the last five terms) summed first;
  *   - the 1/rev carried by a rotation through Omega h, the 2/rev by the double angle;
- *   - the output map: 9 outputs, each a combination of the 20 modal states, the 4 harmonics
- *     and a constant (25 terms), in four partial sums;
+ *   - the output map, two ways: `dense`, the issue's statement of it (9 outputs, each a
+ *     combination of the 20 modal states, the 4 harmonics and a constant: 25 terms, in four
+ *     partial sums; 216 multiply-adds), and `sparse`, RotorBlade's own map
+ *     (Response::output_values_into: 8 outputs from the 5 harmonic rows, 40 terms, and per
+ *     mode the tip's w, θ on q and q̇ and the three root loads on (q, q̇), 10 terms; 140
+ *     multiply-adds);
  *   - both called through function pointers, as a host calls the FMU.
  *
  * The coefficients are not RotorBlade's (a damped rotation per mode and small fixed forcing):
  * the floor measures the operation count and its dependencies, not the values.
  *
- *   floor STEPS REPEATS  ->  {"ns_per_step_min": ..., "ns_per_step": ..., "steps": ...}
+ *   floor STEPS REPEATS [dense|sparse]  ->  {"ns_per_step_min": ..., "ns_per_step": ..., ...}
+ *
+ * Left out (RotorBlade computes them for its other outputs each evaluation): the probe
+ * stations' angles of attack, the hub-frame loads, the azimuth's wrap, the rotor sums.
  *
  * Built by `make bench` with the flags the Rust release build uses for the FMU (-O3, the
  * baseline x86-64 instruction set: no -march). */
@@ -28,11 +35,16 @@
 #define MODES 10
 #define OUTS 9
 #define TERMS 25
+#define SPARSE_OUTS 8
 
 typedef struct {
     double q[MODES], v[MODES];
     double p[14][MODES];
     double map[OUTS][TERMS];
+    /* The sparse map: harmonic rows (z0 = 1, z1..z4) x 8 outputs, and per mode the tip's
+     * two shape values and the three root loads' (q, q-dot) coefficients. */
+    double zrow[5][SPARSE_OUTS];
+    double tip[2][MODES], qroot[3][MODES], vroot[3][MODES];
     double s, c, rs, rc;
     double z[4];
 } Floor;
@@ -73,6 +85,36 @@ static void outputs(const Floor *f, double *y) {
     }
 }
 
+static void outputs_sparse(const Floor *f, double *y) {
+    const double z[5] = {1.0, f->z[0], f->z[1], f->z[2], f->z[3]};
+    for (int o = 0; o < SPARSE_OUTS; ++o) {
+        y[o] = 0.0;
+    }
+    for (int j = 0; j < 5; ++j) {
+        for (int o = 0; o < SPARSE_OUTS; ++o) {
+            y[o] += z[j] * f->zrow[j][o];
+        }
+    }
+    double tq0 = 0.0, tv0 = 0.0, tq1 = 0.0, tv1 = 0.0, r0 = 0.0, r1 = 0.0, r2 = 0.0;
+    for (int i = 0; i < MODES; ++i) {
+        double q = f->q[i], v = f->v[i];
+        tq0 += f->tip[0][i] * q;
+        tv0 += f->tip[0][i] * v;
+        tq1 += f->tip[1][i] * q;
+        tv1 += f->tip[1][i] * v;
+        r0 += f->qroot[0][i] * q + f->vroot[0][i] * v;
+        r1 += f->qroot[1][i] * q + f->vroot[1][i] * v;
+        r2 += f->qroot[2][i] * q + f->vroot[2][i] * v;
+    }
+    y[0] += tq0;
+    y[1] += tv0;
+    y[2] += tq1;
+    y[3] += tv1;
+    y[4] += r0;
+    y[5] += r1;
+    y[6] += r2;
+}
+
 static double now(void) {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -87,6 +129,7 @@ static int cmp(const void *a, const void *b) {
 int main(int argc, char **argv) {
     long steps = argc > 1 ? atol(argv[1]) : 1000000;
     int repeats = argc > 2 ? atoi(argv[2]) : 5;
+    int sparse = argc > 3 && argv[3][0] == 's';
     if (steps < 1 || repeats < 1 || repeats > 100) {
         fprintf(stderr, "usage: %s STEPS REPEATS\n", argv[0]);
         return 2;
@@ -108,19 +151,32 @@ int main(int argc, char **argv) {
             f.map[o][t] = 1.0 / (1.0 + o + t);
         }
     }
+    for (int j = 0; j < 5; ++j) {
+        for (int o = 0; o < SPARSE_OUTS; ++o) {
+            f.zrow[j][o] = 1.0 / (2.0 + j + o);
+        }
+    }
+    for (int i = 0; i < MODES; ++i) {
+        for (int k = 0; k < 3; ++k) {
+            f.qroot[k][i] = 1.0 / (1.0 + k + i);
+            f.vroot[k][i] = 0.5 / (1.0 + k + i);
+        }
+        f.tip[0][i] = 1.0 / (1.0 + i);
+        f.tip[1][i] = 0.1 / (1.0 + i);
+    }
     f.s = 0.0;
     f.c = 1.0;
     f.rs = sin(44.5e-3);
     f.rc = cos(44.5e-3);
     void (*volatile do_step)(Floor *) = step;
-    void (*volatile get)(const Floor *, double *) = outputs;
+    void (*volatile get)(const Floor *, double *) = sparse ? outputs_sparse : outputs;
     double times[100], sum = 0.0, y[OUTS];
     for (int r = 0; r < repeats; ++r) {
         double t0 = now();
         for (long k = 0; k < steps; ++k) {
             do_step(&f);
             get(&f, y);
-            sum += y[0] + y[OUTS - 1];
+            sum += y[0] + y[6];
         }
         times[r] = (now() - t0) / (double)steps * 1e9;
     }
@@ -129,7 +185,8 @@ int main(int argc, char **argv) {
         sorted[r] = times[r];
     }
     qsort(sorted, (size_t)repeats, sizeof(double), cmp);
-    printf("{\"ns_per_step_min\": %.3f, \"ns_per_step\": %.3f, \"steps\": %ld, \"checksum\": %.6g}\n",
-           sorted[0], sorted[repeats / 2], steps, sum);
+    printf("{\"ns_per_step_min\": %.3f, \"ns_per_step\": %.3f, \"steps\": %ld, \"map\": \"%s\", "
+           "\"checksum\": %.6g}\n",
+           sorted[0], sorted[repeats / 2], steps, sparse ? "sparse" : "dense", sum);
     return 0;
 }

@@ -214,14 +214,20 @@ def fmi_path(quick):
 
 
 def floor(quick):
-    """bench/floor.c: the hover step's arithmetic written by hand (issue 14's floor)."""
+    """bench/floor.c: the hover step's arithmetic written by hand (issue 14's floor), with the
+    issue's dense 9 x 25 output map and with RotorBlade's own sparse one."""
     if not FLOOR.exists():
         return {"available": False, "why": f"{FLOOR} was not built (make bench builds it)"}
-    r = subprocess.run([str(FLOOR), "100000" if quick else "1000000", "5"], capture_output=True,
-                       text=True)
-    if r.returncode != 0:
-        return {"available": False, "why": f"floor failed: {r.stderr.strip()}"}
-    return {"available": True, **json.loads(r.stdout)}
+    out = {"available": True}
+    for kind in ("dense", "sparse"):
+        r = subprocess.run([str(FLOOR), "100000" if quick else "1000000", "5", kind],
+                           capture_output=True, text=True)
+        if r.returncode != 0:
+            return {"available": False, "why": f"floor failed: {r.stderr.strip()}"}
+        out[kind] = json.loads(r.stdout)
+    # The table's floor is the issue's statement of it (dense).
+    out.update({k: out["dense"][k] for k in ("ns_per_step_min", "ns_per_step")})
+    return out
 
 
 # ---------------------------------------------------------------------------------------------
@@ -613,8 +619,13 @@ def report(results):
             f"{rb['one_call_ns_median'] / tr['one_call_ns_median']:.2f} x")
         fl = results.get("floor", {})
         if fl.get("available"):
-            row("Floor hand-written C of the hover step's arithmetic (bench/floor.c)",
+            row("Floor hand-written C of the hover step, the issue's 9 x 25 output map",
                 fmt_ns(fl["ns_per_step_min"]), fmt_ns(fl["ns_per_step"]))
+            sp = fl["sparse"]
+            row("Floor   the same with RotorBlade's own sparse output map (8 x 15)",
+                fmt_ns(sp["ns_per_step_min"]), fmt_ns(sp["ns_per_step"]))
+            row("FMI    ratio one call of the outputs / sparse floor",
+                f"{rb['one_call_ns_min'] / sp['ns_per_step_min']:.2f} x")
             ratio = rb["one_call_ns_min"] / fl["ns_per_step_min"]
             row("FMI    ratio one call of the outputs / floor", f"{ratio:.2f} x", "",
                 f"<= {TARGETS['floor_fmi']:g} x", ratio <= TARGETS["floor_fmi"])

@@ -557,7 +557,9 @@ mod tests {
 
     #[test]
     fn guid_is_deterministic_and_embedded() {
-        // Rendering is deterministic (no hash-map order), so the GUID is reproducible.
+        // Rendering is deterministic (no hash-map order). The GUID is the build's (build.rs);
+        // the packaged XML and the binary agreeing on it is tested through the FMU
+        // (test_hostile's wrong-GUID cases).
         assert_eq!(render(""), render(""));
         let xml = model_description();
         assert_eq!(xml.matches(&format!("guid=\"{}\"", guid())).count(), 1);

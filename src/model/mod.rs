@@ -111,7 +111,7 @@ pub struct Model {
     /// Shared, immutable once derived: a clone (an FMU state, the directional derivative's
     /// perturbed copies) does not copy the dense matrices.
     fe: Arc<FeModel>,
-    modes: Arc<Modes>,
+    modes: Arc<shared::SharedModes>,
     /// The modes reported beyond the kept ones, solved on first read.
     reported: Arc<Reported>,
     /// The blade file of `blade.properties`, read once at initialization.
@@ -136,14 +136,6 @@ pub struct Model {
     /// kept and read back, with d(q)/dt = q̇, d(q̇)/dt = 0 (0 for an inflow slot), and no
     /// output depends on them. Not part of the serialized FMU state (they restart at 0).
     spare: Vec<f64>,
-}
-
-impl Drop for Model {
-    /// The shared finite-element model and modes leave the process's cache with the last
-    /// model that holds them ([`shared::release`]).
-    fn drop(&mut self) {
-        shared::release(&self.fe);
-    }
 }
 
 /// The model's outputs: blade 1's ([`crate::response::Outputs`], with the hub loads summed
@@ -204,13 +196,13 @@ fn modes_to_report(params: &Parameters, n_dofs: usize) -> usize {
 struct Reported {
     /// The reported modes when more than the kept ones (Err: the larger eigenproblem
     /// failed, reported as NaN).
-    modes: OnceLock<Result<Arc<Modes>, String>>,
+    modes: OnceLock<Result<Arc<shared::SharedModes>, String>>,
 }
 
 impl Model {
     /// Initialize: section analysis, closed-form frequencies, inflow and trim.
     pub fn new(params: Parameters, inputs: Inputs, start_time: f64) -> Result<Model, ModelError> {
-        Self::new_of_kind(params, inputs, start_time, None, None).inspect_err(|_| shared::prune())
+        Self::new_of_kind(params, inputs, start_time, None, None)
     }
 
     /// Rebuild a model of a known response kind (`flight`: the forward-flight response), as
@@ -228,7 +220,6 @@ impl Model {
         trim: Option<[f64; 3]>,
     ) -> Result<Model, ModelError> {
         Self::new_of_kind(params, inputs, start_time, Some(flight), trim)
-            .inspect_err(|_| shared::prune())
     }
 
     /// Whether the forward-flight response is the one in use.
@@ -414,7 +405,7 @@ impl Model {
         section: SectionProperties,
         inputs: &Inputs,
         blade: Option<&BladeFile>,
-    ) -> Result<(Derived, Arc<FeModel>, Arc<Modes>), ModelError> {
+    ) -> Result<(Derived, Arc<FeModel>, Arc<shared::SharedModes>), ModelError> {
         let paper = params.paper_frequencies(&section, params.omega);
         let inflow_hover = aero::hover_inflow(params.gross_weight, params.rho, params.disk_area);
         let trim = params.blade_element().trim_pitch(
@@ -490,7 +481,7 @@ impl Model {
             .get_or_init(|| shared::modes(&self.fe, want).map_err(|e| e.to_string()))
             .as_ref()
             .ok()
-            .map(|m| &**m)
+            .map(|m| &***m)
     }
 
     /// The first three FE frequencies of `kind` at Ω among the reported modes, Hz (NaN if
@@ -697,9 +688,7 @@ impl Model {
             d.reset_stepper();
         }
         self.derived = derived;
-        let old_fe = std::mem::replace(&mut self.fe, fe);
-        shared::release(&old_fe);
-        drop(old_fe);
+        self.fe = fe;
         self.modes = modes;
         self.reported = Arc::default();
         self.extras = extras;
