@@ -621,11 +621,11 @@ def report(results):
         if fl.get("available"):
             row("Floor hand-written C of the hover step, the issue's 9 x 25 output map",
                 fmt_ns(fl["ns_per_step_min"]), fmt_ns(fl["ns_per_step"]))
-            sp = fl["sparse"]
+            sparse = fl["sparse"]
             row("Floor   the same with RotorBlade's own sparse output map (8 x 15)",
-                fmt_ns(sp["ns_per_step_min"]), fmt_ns(sp["ns_per_step"]))
+                fmt_ns(sparse["ns_per_step_min"]), fmt_ns(sparse["ns_per_step"]))
             row("FMI    ratio one call of the outputs / sparse floor",
-                f"{rb['one_call_ns_min'] / sp['ns_per_step_min']:.2f} x")
+                f"{rb['one_call_ns_min'] / sparse['ns_per_step_min']:.2f} x")
             ratio = rb["one_call_ns_min"] / fl["ns_per_step_min"]
             row("FMI    ratio one call of the outputs / floor", f"{ratio:.2f} x", "",
                 f"<= {TARGETS['floor_fmi']:g} x", ratio <= TARGETS["floor_fmi"])
