@@ -633,9 +633,12 @@ impl Model {
             // The trim is solved again at the new speed (the blades keep their state); on
             // error the model is put back.
             let backup = self.clone();
-            return self
-                .set_omega_untrimmed(omega)
-                .and_then(|()| self.trim_rotor(false).inspect_err(|_| *self = backup));
+            return self.set_omega_untrimmed(omega).and_then(|()| {
+                self.trim_rotor(false).map_err(|e| {
+                    *self = backup;
+                    ModelError(format!("rotor.omega = {omega}: {e}"))
+                })
+            });
         }
         self.set_omega_untrimmed(omega)
     }

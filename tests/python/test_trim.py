@@ -198,9 +198,11 @@ def test_rotor_speed_change_retrims_and_an_fmu_state_restores_it_exactly(lib):
     got = [other.get_real(n)[1] for n in ("rotor.thrust", "blade[3].tip.w", "hub.moment[2]")]
     assert got == want, (got, want)
     other.free()
-    # No trim at a quarter of the speed: refused, named, and nothing moved.
+    # No trim at half the speed (four times the pitch): refused naming the speed and the
+    # target, and nothing moved.
     mark = inst.log.mark()
-    expect_error(inst, mark, inst.set_real("rotor.omega", 0.25 * omega), "rotor.omega = ")
+    expect_error(inst, mark, inst.set_real("rotor.omega", 0.5 * omega), "rotor.omega = ",
+                 "trim.thrust_target = ")
     assert [inst.get_real(n)[1] for n in CONTROLS] == after
     assert inst.get_real("rotor.omega")[1] == 1.02 * omega
     inst.free()
