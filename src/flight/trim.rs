@@ -95,8 +95,8 @@ pub struct Problem {
     /// largest root pitch over a revolution) the lift model holds, rad; a trial past it is
     /// rejected, and a trim that cannot stay within it is an error naming it.
     pub pitch_limit: f64,
-    /// How the limit is stated in that error.
-    pub pitch_range: &'static str,
+    /// What the limit is of, for that error ("linear unstalled lift").
+    pub pitch_model: &'static str,
 }
 
 /// A trimmed rotor.
@@ -109,11 +109,6 @@ pub struct Trim {
     pub nu: [f64; 3],
     /// Blade k's modal state (interleaved) at t₀, k = 0…N−1.
     pub states: Vec<Vec<f64>>,
-    /// The rotor's mean thrust, roll and pitch moment at the solution, N and N m.
-    pub loads: [f64; 3],
-    /// Newton steps and Jacobians it took.
-    pub iterations: usize,
-    pub jacobians: usize,
 }
 
 /// Revolution means of blade 1's samples; `lift_sin`, `lift_cos` are ⟨sin ψ ∫ r F_n dr⟩ and
@@ -317,7 +312,6 @@ pub fn solve<M: Fn(&FlightResponse, f64) -> Sample>(
     // SOLUTION_CHECK × tolerance, which catches a step count the solution's loads make
     // unstable or inaccurate without refining an accurate one further (ours).
     let mut z_start = z0;
-    let mut total = (0, 0);
     let mut lu = None;
     let s = loop {
         let solution = newton::solve_from(|z| residual(&mut rev, z), &z_start, lu, &opts);
@@ -328,7 +322,6 @@ pub fn solve<M: Fn(&FlightResponse, f64) -> Sample>(
                 return Err(no_trim(p, &s, n_y, beyond.get()));
             }
         };
-        total = (total.0 + s.iterations, total.1 + s.jacobians);
         let steps = rev.steps;
         refine_steps(
             &mut rev,
@@ -345,7 +338,7 @@ pub fn solve<M: Fn(&FlightResponse, f64) -> Sample>(
     let z = &s.z;
     let inputs = inputs_of(z);
     let mut states = Vec::with_capacity(nb);
-    let (_, m) = rev.run(&z[..n_y], inputs, Some(&mut states))?;
+    rev.run(&z[..n_y], inputs, Some(&mut states))?;
     let nu = if p.pitt_peters {
         [z[n_y + 3], z[n_y + 4], z[n_y + 5]]
     } else {
@@ -355,9 +348,6 @@ pub fn solve<M: Fn(&FlightResponse, f64) -> Sample>(
         controls: [z[n_y], z[n_y + 1], z[n_y + 2]],
         nu,
         states,
-        loads: [nb_f * m.thrust, nb_f * m.roll, nb_f * m.pitch],
-        iterations: total.0,
-        jacobians: total.1,
     })
 }
 
@@ -407,19 +397,20 @@ fn no_trim(
         return ResponseError(format!(
             "trim.thrust_target = {} N: no trim within the lift model's range: the iteration \
              reached a collective pitch of {collective:.3} rad with a cyclic of {cyclic:.3} rad, \
-             beyond {} for the two together (a smaller target, or an aero.airfoil_table with \
-             stall)",
-            p.thrust, p.pitch_range
+             beyond ±{} rad of {} for the two together (a smaller target, or an \
+             aero.airfoil_table with stall)",
+            p.thrust, p.pitch_limit, p.pitch_model
         ));
     }
     let r = &s.residual;
     ResponseError(format!(
-        "trim.thrust_target = {} N: no trim found after {} Newton steps (controls {:.4}, \
+        "trim.thrust_target = {} N: no trim found after {} Newton steps and {} Jacobians (controls {:.4}, \
          {:.4}, {:.4} rad; thrust off by {:.3e} of the target, mean hub moments {:.3e}, \
          {:.3e} of thrust x radius, orbit off periodic by {:.3e} of its size): the rotor \
          cannot carry this thrust with zero hub moments at this flight condition",
         p.thrust,
         s.iterations,
+        s.jacobians,
         s.z[n_y],
         s.z[n_y + 1],
         s.z[n_y + 2],

@@ -52,7 +52,7 @@ impl Model {
                 lift_moment: f.lift_moment,
             }
         };
-        let table = !self.params.flight.airfoil_table.trim().is_empty();
+        let table = self.airfoil.is_some();
         let problem = Problem {
             thrust: self.params.flight.thrust_target,
             blades: self.blades.len(),
@@ -65,10 +65,10 @@ impl Model {
             } else {
                 crate::aero::MAX_TRIM_PITCH
             },
-            pitch_range: if table {
-                "±0.785 rad (45 deg) with an airfoil table"
+            pitch_model: if table {
+                "the airfoil table's trim range"
             } else {
-                "±0.35 rad of linear unstalled lift"
+                "linear unstalled lift"
             },
         };
         let solved = trim::solve(&blade, &problem, &measure)?;
