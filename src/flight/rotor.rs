@@ -52,6 +52,11 @@ pub fn condition(inputs: &Inputs, omega_r: f64) -> Condition {
     }
 }
 
+/// ρπR²(ΩR)², the force the thrust coefficient is of (C_T = T/(ρπR²(ΩR)²), N.
+pub fn thrust_unit(rho: f64, omega: f64, radius: f64) -> f64 {
+    rho * PI * radius * radius * (omega * radius) * (omega * radius)
+}
+
 /// (C_T, C_s, C_c) of the blades' aerodynamic loads, blade k's span integrals `ints[k]` at
 /// azimuth `psi[k]` (the module documentation of [`super::pitt_peters`]).
 pub(crate) fn loading(
@@ -61,7 +66,7 @@ pub(crate) fn loading(
     omega: f64,
     radius: f64,
 ) -> [f64; 3] {
-    let q = rho * PI * radius * radius * (omega * radius) * (omega * radius);
+    let q = thrust_unit(rho, omega, radius);
     if q == 0.0 {
         return [0.0; 3];
     }

@@ -31,7 +31,7 @@
 use super::FlightResponse;
 use super::inflow::glauert;
 use super::pitt_peters::rate;
-use super::rotor::{condition, with_inflow};
+use super::rotor::{condition, thrust_unit, with_inflow};
 use crate::model::{Input, Inputs};
 use crate::numeric::lawson::Lawson4;
 use crate::numeric::newton::{self, Failure, norm as max_abs};
@@ -225,7 +225,7 @@ pub fn solve<M: Fn(&FlightResponse, f64) -> Sample>(
     };
     let radius = blade.radius();
     let omega_r = omega * radius;
-    let q = setup.strip.rho * PI * radius * radius * omega_r * omega_r;
+    let q = thrust_unit(setup.strip.rho, omega, radius);
     let t_ref = p.thrust.abs().max(1.0);
     let m_ref = t_ref * radius;
     let ct_ref = if q > 0.0 { t_ref / q } else { 1.0 };

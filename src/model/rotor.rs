@@ -15,7 +15,6 @@ use crate::flight::rotor::DynamicInflow;
 use crate::model::flight::InflowKind;
 use crate::response::{BladeOutputs, ResponseError};
 use crate::structure::fem::{FeModel, Modes};
-use std::f64::consts::PI;
 
 /// Azimuth of blade `k` (0-based) of `blades` relative to blade 1, rad.
 pub(super) fn azimuth_offset(k: usize, blades: i32) -> f64 {
@@ -159,7 +158,7 @@ impl Model {
         r.blade[n..].fill(BladeOutputs::default());
         o.error_estimate = self.error_estimate();
         let radius = r0 + self.extras.length;
-        let q = self.params.rho * PI * radius * radius * (self.params.omega * radius).powi(2);
+        let q = crate::flight::rotor::thrust_unit(self.params.rho, self.params.omega, radius);
         let sc = &sc[..n];
         let coords = |f: fn(&BladeOutputs) -> f64, blades: &[BladeOutputs]| {
             let v: [f64; crate::response::MAX_BLADES] = std::array::from_fn(|k| f(&blades[k]));
