@@ -145,26 +145,10 @@ pub unsafe extern "C" fn rb_instance_new(
     start_time: f64,
     out: *mut *mut RbInstance,
 ) -> RbStatus {
-    guarded(|| {
-        if out.is_null() {
-            return fail(RbStatus::InvalidArgument, "out is NULL");
-        }
-        // SAFETY: checked non-null; the caller's out parameter.
-        unsafe { *out = std::ptr::null_mut() };
-        // SAFETY: the caller's contract.
-        let cfg = match unsafe { config(cfg) } {
-            Ok(c) => c,
-            Err(s) => return s,
-        };
-        match RbInstance::at(cfg.params.clone(), Inputs::default(), start_time) {
-            Ok(inst) => {
-                // SAFETY: as above.
-                unsafe { *out = Box::into_raw(Box::new(inst)) };
-                RbStatus::Ok
-            }
-            Err(s) => s,
-        }
-    })
+    // SAFETY: the caller's contract; no inputs (n = 0) are read.
+    unsafe {
+        super::rb_instance_new_at(cfg, start_time, std::ptr::null(), std::ptr::null(), 0, out)
+    }
 }
 
 /// Set the inputs for the next steps. On error the previous inputs stay.
