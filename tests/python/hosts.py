@@ -47,10 +47,10 @@ def fmpy_me(fmu):
     return np.asarray(r["time"]), np.asarray(r[OUTPUT])
 
 
-def libcosim(fmu):
-    """libcosim (Open Simulation Platform) through libcosimpy: FMI Library reads the XML;
-    time and step size are integer nanoseconds. The execution initializes at its first step,
-    so the series starts at t = 1 ms."""
+def _libcosim_series(fmu, name, output, steps, start=None):
+    """`output` after each of `steps` steps of STEP through libcosim (libcosimpy: FMI Library
+    reads the XML; integer-nanosecond time; the execution initializes at its first step, so
+    the series starts at t = 1 ms), the start values `start` set as initial values."""
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
@@ -58,22 +58,31 @@ def libcosim(fmu):
 
     # libcosim warns once per Enumeration variable (it does not read FMI 2 enumerations).
     log_output_level(CosimLogLevel.ERROR)
-    step_ns = round(STEP * 1e9)
-    execution = CosimExecution.from_step_size(step_size=step_ns)
-    slave = CosimLocalSlave(fmu_path=os.path.abspath(fmu), instance_name="blade")
+    execution = CosimExecution.from_step_size(step_size=round(STEP * 1e9))
+    slave = CosimLocalSlave(fmu_path=os.path.abspath(fmu), instance_name=name)
     index = execution.add_local_slave(local_slave=slave)
     if index < 0:
         raise RuntimeError("libcosim could not load the FMU")
+    for var, value in (start or {}).items():
+        if isinstance(value, int):
+            execution.integer_initial_value(index, _vr(fmu, var), value)
+        else:
+            execution.real_initial_value(index, _vr(fmu, var), value)
     observer = CosimObserver.create_last_value()
     execution.add_observer(observer=observer)
-    vr = _vr(fmu, OUTPUT)
-    t, w = [], []
-    for k in range(1, N_STEPS + 1):
+    vr = _vr(fmu, output)
+    t, y = [], []
+    for k in range(1, steps + 1):
         if not execution.step(1):
             raise RuntimeError(f"libcosim step {k} failed: {execution.status()}")
         t.append(execution.status().current_time * 1e-9)
-        w.append(observer.last_real_values(index, [vr])[0])
-    return np.asarray(t), np.asarray(w)
+        y.append(observer.last_real_values(index, [vr])[0])
+    return np.asarray(t), np.asarray(y)
+
+
+def libcosim(fmu):
+    """The default experiment through libcosim."""
+    return _libcosim_series(fmu, "blade", OUTPUT, N_STEPS)
 
 
 INITIAL = {"aero.inflow_delta": 2.0}  # libcosim_initial's initial value (issue 16, finding 1)
@@ -91,53 +100,12 @@ def fmpy_cs_rotor(fmu):
 
 def libcosim_rotor(fmu):
     """The rotor case through libcosim: the start values as initial values."""
-    from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimObserver import CosimObserver
-    from libcosimpy.CosimSlave import CosimLocalSlave
-
-    log_output_level(CosimLogLevel.ERROR)
-    execution = CosimExecution.from_step_size(step_size=round(STEP * 1e9))
-    slave = CosimLocalSlave(fmu_path=os.path.abspath(fmu), instance_name="rotor")
-    index = execution.add_local_slave(local_slave=slave)
-    for name, value in ROTOR.items():
-        if isinstance(value, int):
-            execution.integer_initial_value(index, _vr(fmu, name), value)
-        else:
-            execution.real_initial_value(index, _vr(fmu, name), value)
-    observer = CosimObserver.create_last_value()
-    execution.add_observer(observer=observer)
-    vr = _vr(fmu, ROTOR_OUTPUT)
-    t, y = [], []
-    for _ in range(ROTOR_STEPS):
-        if not execution.step(1):
-            raise RuntimeError(f"libcosim step failed: {execution.status()}")
-        t.append(execution.status().current_time * 1e-9)
-        y.append(observer.last_real_values(index, [vr])[0])
-    return np.asarray(t), np.asarray(y)
+    return _libcosim_series(fmu, "rotor", ROTOR_OUTPUT, ROTOR_STEPS, ROTOR)
 
 
 def ecos_rotor(fmu):
     """The rotor case through ecos: the start values as a parameter set."""
-    _load_tbb()
-    from ecospy import EcosSimulation, EcosSimulationStructure
-
-    structure = EcosSimulationStructure()
-    structure.add_model("rotor", os.path.abspath(fmu))
-    structure.add_parameter_set("case", {f"rotor::{k}": v for k, v in ROTOR.items()})
-    sim = EcosSimulation(structure=structure, step_size=STEP)
-    try:
-        sim.init(parameter_set="case")
-        t, y = [sim.get_time()], [sim.get_real(f"rotor::{ROTOR_OUTPUT}")]
-        for _ in range(ROTOR_STEPS):
-            sim.step(1)
-            t.append(sim.get_time())
-            y.append(sim.get_real(f"rotor::{ROTOR_OUTPUT}"))
-        sim.terminate()
-    finally:
-        sim.free()
-        structure.free()
-    return np.asarray(t), np.asarray(y)
+    return _ecos_series(fmu, "rotor", ROTOR_OUTPUT, ROTOR_STEPS, ROTOR)
 
 
 def libcosim_initial(fmu):
@@ -173,27 +141,35 @@ def _load_tbb():
     ctypes.CDLL(path, mode=ctypes.RTLD_GLOBAL)
 
 
-def ecos(fmu):
-    """ecos through ecospy. ecos accumulates time as a sum of step sizes, so it is stepped a
-    number of steps (never `step_until` a float end time)."""
+def _ecos_series(fmu, name, output, steps, start=None):
+    """`output` at initialization and after each of `steps` steps of STEP through ecospy
+    (ecos accumulates time as a sum of step sizes, so it is stepped a number of steps, never
+    `step_until` a float end time), the start values `start` as a parameter set."""
     _load_tbb()
     from ecospy import EcosSimulation, EcosSimulationStructure
 
     structure = EcosSimulationStructure()
-    structure.add_model("blade", os.path.abspath(fmu))
+    structure.add_model(name, os.path.abspath(fmu))
+    if start:
+        structure.add_parameter_set("case", {f"{name}::{k}": v for k, v in start.items()})
     sim = EcosSimulation(structure=structure, step_size=STEP)
     try:
-        sim.init()
-        t, w = [sim.get_time()], [sim.get_real(f"blade::{OUTPUT}")]
-        for _ in range(N_STEPS):
+        sim.init(parameter_set="case" if start else None)
+        t, y = [sim.get_time()], [sim.get_real(f"{name}::{output}")]
+        for _ in range(steps):
             sim.step(1)
             t.append(sim.get_time())
-            w.append(sim.get_real(f"blade::{OUTPUT}"))
+            y.append(sim.get_real(f"{name}::{output}"))
         sim.terminate()
     finally:
         sim.free()
         structure.free()
-    return np.asarray(t), np.asarray(w)
+    return np.asarray(t), np.asarray(y)
+
+
+def ecos(fmu):
+    """The default experiment through ecos."""
+    return _ecos_series(fmu, "blade", OUTPUT, N_STEPS)
 
 
 def c_host(fmi_host, unzipdir):
