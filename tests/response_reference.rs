@@ -548,7 +548,7 @@ fn directional_derivatives_match_closed_forms() {
     let d = m.directional_derivative(&[Known::Input(Input::VInf)], &[1.0], lift)[0];
     assert!((d / exact_v - 1.0).abs() < 1e-9, "{d} {exact_v}");
     // The state matrix: ∂(der q̇₃)/∂q₃ = −ω₃².
-    let acc = |m: &Model| vec![m.modal_acceleration(2)];
+    let acc = |m: &Model| vec![m.state_derivative(rotorblade::model::variables::MAX_MODES + 2)];
     let d = m.directional_derivative(&[Known::State(2)], &[1.0], acc)[0];
     let w2 = m.modes().eigenvalues[2];
     assert!((d / -w2 - 1.0).abs() < 1e-9, "{d} {}", -w2);

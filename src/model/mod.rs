@@ -190,14 +190,10 @@ fn modes_to_report(params: &Parameters, n_dofs: usize) -> usize {
     variables::MAX_MODES.max(params.modes as usize).min(n_dofs)
 }
 
-/// The reported modes, solved once on first read and shared by the model's clones (the FE
-/// model they are of is immutable; a rotor-speed change starts a new one).
-#[derive(Debug, Default)]
-struct Reported {
-    /// The reported modes when more than the kept ones (Err: the larger eigenproblem
-    /// failed, reported as NaN).
-    modes: OnceLock<Result<Arc<shared::SharedModes>, String>>,
-}
+/// The reported modes beyond the kept ones, solved once on first read and shared by the
+/// model's clones (the FE model they are of is immutable; a rotor-speed change starts a new
+/// one); Err: the larger eigenproblem failed, reported as NaN.
+type Reported = OnceLock<Result<Arc<shared::SharedModes>, String>>;
 
 impl Model {
     /// Initialize: section analysis, closed-form frequencies, inflow and trim.
@@ -477,7 +473,6 @@ impl Model {
             return Some(&self.modes);
         }
         self.reported
-            .modes
             .get_or_init(|| shared::modes(&self.fe, want).map_err(|e| e.to_string()))
             .as_ref()
             .ok()

@@ -50,11 +50,6 @@ impl Model {
             .then(|| DynamicInflow::new([0.0; 3]))
     }
 
-    /// Number of blades.
-    pub fn n_blades(&self) -> usize {
-        self.blades.len()
-    }
-
     /// The blades' forward-flight responses (None under the paper's hover model).
     pub(super) fn flight_blades(&self) -> Option<Vec<&FlightResponse>> {
         self.blades

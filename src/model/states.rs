@@ -257,19 +257,6 @@ impl Model {
         let at = f.len() - 3;
         Some([f[at], f[at + 1], f[at + 2]])
     }
-
-    /// Blade 1's (qᵢ, q̇ᵢ) of mode `i` (past `solver.modes` the spare pair).
-    pub fn modal_state(&self, i: usize) -> (f64, f64) {
-        (
-            self.state_value(i),
-            self.state_value(variables::MAX_MODES + i),
-        )
-    }
-
-    /// Blade 1's q̈ᵢ of mode `i` at the current state, inputs held (0 past `solver.modes`).
-    pub fn modal_acceleration(&self, i: usize) -> f64 {
-        self.state_derivative(variables::MAX_MODES + i)
-    }
 }
 
 #[cfg(test)]
