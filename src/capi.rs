@@ -7,7 +7,7 @@
 //! `make install`), the library exports only these `rb_` functions.
 
 use crate::model::variables::{self, Access, Causality};
-use crate::model::{Input, Inputs, Model, Outputs, Parameters};
+use crate::model::{Input, Inputs, Model, Parameters};
 use crate::section::airfoil::Naca;
 use crate::section::geometry::AirfoilSection;
 use crate::section::laminate::parse_layup;

@@ -73,9 +73,9 @@ pub struct RbOutputs {
     pub root_lag_moment: f64,
 }
 
-impl From<Outputs> for RbOutputs {
-    fn from(o: Outputs) -> RbOutputs {
-        let crate::response::Outputs {
+impl From<&crate::response::Outputs> for RbOutputs {
+    fn from(o: &crate::response::Outputs) -> RbOutputs {
+        let &crate::response::Outputs {
             tip_w,
             tip_w_dot,
             tip_theta,
@@ -90,7 +90,7 @@ impl From<Outputs> for RbOutputs {
             root_inplane_shear,
             root_lag_moment,
             ..
-        } = o.blade;
+        } = o;
         RbOutputs {
             tip_w,
             tip_w_dot,
@@ -224,8 +224,11 @@ pub unsafe extern "C" fn rb_instance_outputs(
         if out.is_null() {
             return fail(RbStatus::InvalidArgument, "out is NULL");
         }
+        // Blade 1's own outputs alone: rb_outputs holds no others (issue 14).
+        let mut o = crate::response::Outputs::default();
+        inst.model.own_outputs_into(&mut o);
         // SAFETY: checked non-null; the caller's writable struct.
-        unsafe { *out = inst.model.outputs().into() };
+        unsafe { *out = (&o).into() };
         RbStatus::Ok
     })
 }

@@ -14,7 +14,7 @@
 
 use crate::fmi::description;
 use crate::fmi::state::Snapshot;
-use crate::model::variables::{self, Access, BaseType, Causality, Variability};
+use crate::model::variables::{self, Access, BaseType, Causality, OutputGet, Variability};
 use crate::model::{Known, Model, Outputs, Parameters};
 
 mod co_simulation;
@@ -122,32 +122,50 @@ pub struct Instance {
     outputs: OutputCache,
 }
 
-/// The cached outputs and whether they are for the model as it is now (filled in place).
+/// The cached outputs and how many of them are for the model as it is now (filled in
+/// place).
 #[derive(Default)]
 pub(crate) struct OutputCache {
-    fresh: bool,
+    fresh: Fresh,
     value: Outputs,
 }
 
+/// What of the [`OutputCache`] is current: nothing, blade 1's own outputs
+/// ([`Model::own_outputs_into`]), or all of them.
+#[derive(Default, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Debug)]
+pub(crate) enum Fresh {
+    #[default]
+    Nothing,
+    Own,
+    All,
+}
+
 impl OutputCache {
-    /// Whether the cache holds the current outputs.
+    /// What the cache holds of the current outputs.
     #[cfg(test)]
-    pub(crate) fn is_fresh(&self) -> bool {
+    pub(crate) fn fresh(&self) -> Fresh {
         self.fresh
     }
 
     /// Forget the cached outputs.
     #[inline]
     pub(crate) fn clear(&mut self) {
-        self.fresh = false;
+        self.fresh = Fresh::Nothing;
     }
 
-    /// The outputs now: the cached ones, or evaluated once into the cache.
+    /// The outputs now, at least those `get` reads: the cached ones, or evaluated once into
+    /// the cache (blade 1's own alone when that is all `get` needs and costs less).
     #[inline]
-    fn get(&mut self, model: &Model) -> &Outputs {
-        if !self.fresh {
-            model.outputs_into(&mut self.value);
-            self.fresh = true;
+    fn get(&mut self, model: &Model, get: &OutputGet) -> &Outputs {
+        let need = if get.is_own() { Fresh::Own } else { Fresh::All };
+        if self.fresh < need {
+            if need == Fresh::Own && model.own_outputs_are_cheaper() {
+                model.own_outputs_into(&mut self.value.blade);
+                self.fresh = Fresh::Own;
+            } else {
+                model.outputs_into(&mut self.value);
+                self.fresh = Fresh::All;
+            }
         }
         &self.value
     }
@@ -568,7 +586,7 @@ impl Instance {
                     };
                     let value = match v.access {
                         // Evaluated once after a change, on the first output asked for.
-                        Access::Output(get) => get.of(self.outputs.get(model)),
+                        Access::Output(get) => get.of(self.outputs.get(model, &get)),
                         Access::Calculated(get, i) | Access::Local(get, i) => get(model, i),
                         _ => unreachable!(),
                     };

@@ -762,7 +762,31 @@ impl Model {
     /// cache is filled in place, not moved).
     pub fn outputs_into(&self, out: &mut Outputs) {
         self.rotor_outputs_into(out);
-        out.pitch = self.base_pitch() + self.inputs[Input::Collective] + self.derived.trim[0];
+        out.pitch = self.applied_pitch();
+    }
+
+    /// The pitch applied, rad (`rotor.pitch`): base + collective + the trim's collective.
+    fn applied_pitch(&self) -> f64 {
+        self.base_pitch() + self.inputs[Input::Collective] + self.derived.trim[0]
+    }
+
+    /// Blade 1's own outputs at the current time into `o`: the fields of the C API's
+    /// `rb_outputs` (tip and root values, lift, pitch and their lag parts), bit for bit those
+    /// of [`Model::outputs_into`]; on the hover path the other fields are left as they are
+    /// (ours, issue 14: the probe, frame-load and rotor outputs are evaluated only for a host
+    /// that reads them; forward flight evaluates blade 1's outputs whole).
+    pub fn own_outputs_into(&self, o: &mut crate::response::Outputs) {
+        match &self.blades[0] {
+            Dynamics::Paper(r) => r.own_outputs_into(self.time, o),
+            Dynamics::Flight(_) => self.blade_outputs_into(0, o),
+        }
+        o.pitch = self.applied_pitch();
+    }
+
+    /// Whether [`Model::own_outputs_into`] costs less than [`Model::outputs_into`] (the hover
+    /// path; forward flight evaluates a blade's outputs whole either way).
+    pub fn own_outputs_are_cheaper(&self) -> bool {
+        matches!(self.blades[0], Dynamics::Paper(_))
     }
 
     /// The `order`-th time derivative of the outputs at the current time, the inputs moving

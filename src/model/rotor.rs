@@ -104,7 +104,7 @@ impl Model {
 
     /// Blade `k`'s order-0 outputs at the current time (its hub loads its own), into `o`
     /// (every field).
-    fn blade_outputs_into(&self, k: usize, o: &mut crate::response::Outputs) {
+    pub(super) fn blade_outputs_into(&self, k: usize, o: &mut crate::response::Outputs) {
         let t = self.time;
         match &self.blades[k] {
             Dynamics::Paper(r) => {

@@ -173,6 +173,9 @@ pub enum Access {
 pub enum OutputGet {
     /// A scalar field.
     Field(fn(&Outputs) -> f64),
+    /// A scalar field of blade 1's own outputs ([`crate::model::Model::own_outputs_into`]:
+    /// served without evaluating the others).
+    Own(fn(&Outputs) -> f64),
     /// Element `.1` of an array field.
     Indexed(fn(&Outputs, usize) -> f64, usize),
 }
@@ -182,9 +185,15 @@ impl OutputGet {
     #[inline]
     pub fn of(&self, o: &Outputs) -> f64 {
         match *self {
-            OutputGet::Field(f) => f(o),
+            OutputGet::Field(f) | OutputGet::Own(f) => f(o),
             OutputGet::Indexed(f, i) => f(o, i),
         }
+    }
+
+    /// Whether the value is one of blade 1's own outputs.
+    #[inline]
+    pub fn is_own(&self) -> bool {
+        matches!(self, OutputGet::Own(_))
     }
 }
 
@@ -341,6 +350,18 @@ impl Table {
         );
     }
 
+    /// An output among blade 1's own ([`OutputGet::Own`]).
+    fn own_output(&mut self, name: &str, unit: &'static str, desc: &str, get: fn(&Outputs) -> f64) {
+        self.push(
+            name,
+            Causality::Output,
+            Variability::Continuous,
+            unit,
+            desc,
+            Access::Output(OutputGet::Own(get)),
+        );
+    }
+
     /// An output that is element `index` of an array of [`Outputs`].
     fn output_indexed(
         &mut self,
@@ -414,33 +435,33 @@ fn build() -> Vec<Variable> {
         t.input(k);
     }
     // ---- outputs ---------------------------------------------------------------------
-    t.output("tip.w", "m", "flap deflection at the tip x = l", |o| {
+    t.own_output("tip.w", "m", "flap deflection at the tip x = l", |o| {
         o.tip_w
     });
-    t.output("tip.w_dot", "m/s", "flap velocity at the tip", |o| {
+    t.own_output("tip.w_dot", "m/s", "flap velocity at the tip", |o| {
         o.tip_w_dot
     });
-    t.output("tip.theta", "rad", "twist at the tip x = l, nose-up", |o| {
+    t.own_output("tip.theta", "rad", "twist at the tip x = l, nose-up", |o| {
         o.tip_theta
     });
-    t.output("tip.theta_dot", "rad/s", "twist rate at the tip", |o| {
+    t.own_output("tip.theta_dot", "rad/s", "twist rate at the tip", |o| {
         o.tip_theta_dot
     });
-    t.output(
+    t.own_output(
         "root.shear",
         "N",
         "vertical shear at the root, positive up (force summation: lift minus inertial load)",
         |o| o.root_shear,
     );
-    t.output("root.flap_moment", "N.m", "flap bending moment at the root, positive tip-up (force summation, with the centrifugal terms)", |o| o.root_flap_moment);
-    t.output("root.torque", "N.m", "torsional moment at the root, positive nose-up (force summation, with the centrifugal terms)", |o| o.root_torque);
-    t.output(
+    t.own_output("root.flap_moment", "N.m", "flap bending moment at the root, positive tip-up (force summation, with the centrifugal terms)", |o| o.root_flap_moment);
+    t.own_output("root.torque", "N.m", "torsional moment at the root, positive nose-up (force summation, with the centrifugal terms)", |o| o.root_torque);
+    t.own_output(
         "aero.lift",
         "N",
         "total blade-element lift on the blade (Eqs. 21-24)",
         |o| o.aero_lift,
     );
-    t.output(
+    t.own_output(
         "rotor.pitch",
         "rad",
         "pitch applied (base + collective)",
@@ -574,10 +595,10 @@ fn blade_variables(t: &mut Table) {
         |p| p.tip.izz_torsion,
         |p, v| p.tip.izz_torsion = v,
     );
-    t.output("tip.v", "m", "tip lag (edgewise) deflection, positive in the direction of rotation (0 for the paper's blade, which has no lag field)", |o| o.tip_v);
-    t.output("tip.v_dot", "m/s", "tip lag velocity", |o| o.tip_v_dot);
-    t.output("root.inplane_shear", "N", "root in-plane shear, positive in the direction of rotation: in-plane inertial and centrifugal forces summed (no in-plane aerodynamic load in hover)", |o| o.root_inplane_shear);
-    t.output("root.lag_moment", "N.m", "root lag (edgewise) bending moment by force summation, the centrifugal force at the deflected centre of mass included", |o| o.root_lag_moment);
+    t.own_output("tip.v", "m", "tip lag (edgewise) deflection, positive in the direction of rotation (0 for the paper's blade, which has no lag field)", |o| o.tip_v);
+    t.own_output("tip.v_dot", "m/s", "tip lag velocity", |o| o.tip_v_dot);
+    t.own_output("root.inplane_shear", "N", "root in-plane shear, positive in the direction of rotation: in-plane inertial and centrifugal forces summed (no in-plane aerodynamic load in hover)", |o| o.root_inplane_shear);
+    t.own_output("root.lag_moment", "N.m", "root lag (edgewise) bending moment by force summation, the centrifugal force at the deflected centre of mass included", |o| o.root_lag_moment);
     t.array3("freq.lag", "Hz", "lag-governed natural frequency of the finite-element model at rotor.omega (NaN for the paper's blade, which has no lag field, or if not among the solved modes)", |m, i| m.kind_frequencies(crate::structure::fem::ModeKind::Lag)[i]);
 }
 /// The table, built once on first use and kept as a leaked box, so that the library's

@@ -230,7 +230,7 @@ impl AeroDamping {
     #[allow(clippy::too_many_arguments, clippy::needless_range_loop)]
     pub fn step(
         &mut self,
-        x: &mut [SVector<f64, 2>],
+        x: &mut crate::numeric::modal_step::State,
         t: f64,
         h: f64,
         load: &[[f64; 3]; 3],
@@ -240,9 +240,9 @@ impl AeroDamping {
         phase: f64,
     ) {
         let n = self.n;
-        for (i, xi) in x.iter().enumerate() {
-            self.x[i] = xi[0];
-            self.x[n + i] = xi[1];
+        for (i, (q, v)) in x.pairs().enumerate() {
+            self.x[i] = q;
+            self.x[n + i] = v;
         }
         let psi = omega * t + phase;
         let z = SVector::<f64, 5>::new(
@@ -281,8 +281,8 @@ impl AeroDamping {
                 }
             }
         }
-        for (i, xi) in x.iter_mut().enumerate() {
-            *xi = SVector::<f64, 2>::new(self.xn[i], self.xn[n + i]);
+        for i in 0..n {
+            x.set(i, (self.xn[i], self.xn[n + i]));
         }
     }
 

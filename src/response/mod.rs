@@ -41,10 +41,11 @@
 mod aero_damping;
 mod functionals;
 
+use crate::numeric::modal_step;
 use crate::structure::fem::{FeModel, Modes};
 use aero_damping::AeroDamping;
 pub(crate) use functionals::{Functionals, Sums};
-use nalgebra::{DVector, SMatrix, SVector};
+use nalgebra::{DVector, SMatrix};
 
 /// Five-point Gauss–Legendre rule on [0, 1]: (abscissa, weight), the finite elements' own.
 pub(crate) use crate::structure::fem::GAUSS as GAUSS5;
@@ -350,7 +351,7 @@ pub struct Response {
     /// Natural circular frequencies ωᵢ.
     w: Vec<f64>,
     /// Modal states (qᵢ, q̇ᵢ).
-    x: Vec<SVector<f64, 2>>,
+    x: modal_step::State,
     /// φᵢᵀ fₖ for the three load shapes xᵏ (with torque arm·xᵏ).
     modal_load: Vec<[f64; 3]>,
     /// Output functionals of each mode.
@@ -370,8 +371,9 @@ pub struct Response {
     step_h: f64,
     steps_full: bool,
     /// Per mode, for the current load and step: the columns of [E | Σ cⱼ Wⱼ] (2 × 7,
-    /// column-major), so that (q, q̇) ← Σₖ colₖ sₖ with s = (q, q̇, z): two lanes per column.
-    combined: Vec<[f64; 14]>,
+    /// column-major), so that (q, q̇) ← Σₖ colₖ sₖ with s = (q, q̇, z), in the blocked
+    /// layout of [`modal_step`].
+    combined: modal_step::Coefficients,
     combined_valid: bool,
     /// The aerodynamic damping of `aero.damping`, when on.
     aero: Option<AeroDamping>,
@@ -580,10 +582,10 @@ impl Response {
             Functionals::of(fe, &r)
         });
         let mu0 = &fe.mass * u0;
-        let x = shapes
-            .iter()
-            .map(|phi| SVector::<f64, 2>::new(phi.dot(&mu0), 0.0))
-            .collect();
+        let mut x = modal_step::State::zeros(shapes.len());
+        for (i, phi) in shapes.iter().enumerate() {
+            x.set(i, (phi.dot(&mu0), 0.0));
+        }
         let l = c.length;
         let mut r = Response {
             omega: c.omega,
@@ -602,7 +604,7 @@ impl Response {
             steps: Vec::with_capacity(n),
             step_h: f64::NAN,
             steps_full: false,
-            combined: vec![[0.0; 14]; n],
+            combined: modal_step::Coefficients::zeros(n),
             combined_valid: false,
             aero,
             map: OutputMap::default(),
@@ -650,20 +652,21 @@ impl Response {
 
     /// Modal coordinates and velocities (qᵢ, q̇ᵢ).
     pub fn state(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
-        self.x.iter().map(|x| (x[0], x[1]))
+        self.x.pairs()
     }
 
     /// The modal state (qᵢ, q̇ᵢ) of kept mode `i`.
     pub fn pair(&self, i: usize) -> (f64, f64) {
-        (self.x[i][0], self.x[i][1])
+        self.x.get(i)
     }
 
     /// Set the modal state (as from [`Response::state`]); extra or missing entries are
     /// ignored / zero.
     pub fn set_state(&mut self, state: impl IntoIterator<Item = (f64, f64)>) {
-        self.x.iter_mut().for_each(|x| *x = SVector::zeros());
-        for (x, (q, v)) in self.x.iter_mut().zip(state) {
-            *x = SVector::<f64, 2>::new(q, v);
+        self.x.clear();
+        let n = self.x.modes();
+        for (i, s) in state.into_iter().take(n).enumerate() {
+            self.x.set(i, s);
         }
     }
 
@@ -810,7 +813,8 @@ impl Response {
         }
         if !self.combined_valid {
             let orders = if self.interpolated() { 4 } else { 1 };
-            for ((p, s), f) in self.combined.iter_mut().zip(&self.steps).zip(&self.forcing) {
+            for (i, (s, f)) in self.steps.iter().zip(&self.forcing).enumerate() {
+                let mut p = [0.0; 14];
                 let mut c = SMatrix::<f64, 2, 5>::zeros();
                 for (slot, fj) in f.iter().enumerate() {
                     for (n, v) in fj.iter().enumerate().take(orders) {
@@ -825,6 +829,7 @@ impl Response {
                         p[4 + 2 * j + r] = c[(r, j)];
                     }
                 }
+                self.combined.set(i, &p);
             }
             self.combined_valid = true;
         }
@@ -896,19 +901,7 @@ impl Response {
         } else {
             self.prepare(h);
             let [_, z1, z2, z3, z4] = self.z(t);
-            for (x, p) in self.x.iter_mut().zip(&self.combined) {
-                let (q, v) = (x[0], x[1]);
-                for r in 0..2 {
-                    // z₀ = 1.
-                    x[r] = p[r] * q
-                        + p[2 + r] * v
-                        + p[4 + r]
-                        + p[6 + r] * z1
-                        + p[8 + r] * z2
-                        + p[10 + r] * z3
-                        + p[12 + r] * z4;
-                }
-            }
+            modal_step::step(&mut self.x, &self.combined, [z1, z2, z3, z4]);
         }
         // The outputs at t + h and the next step start there (t + h, the same expression as
         // the model's clock): carry (sin ψ, cos ψ) by the rotation through Ωh.
@@ -990,7 +983,7 @@ impl Response {
     /// Every kept mode's acceleration at once (one evaluation of the forcing), into `out`.
     pub fn accelerations(&self, t: f64, out: &mut [f64]) {
         let y = self.time_derivatives(&self.z_table(t), 0);
-        for (o, a) in out.iter_mut().zip(&y[2][..self.x.len()]) {
+        for (o, a) in out.iter_mut().zip(&y[2][..self.x.modes()]) {
             *o = *a;
         }
     }
@@ -1004,11 +997,11 @@ impl Response {
         zt: &[[f64; 3]; MAX_ORDER + 3],
         order: usize,
     ) -> [[f64; MAX_KEPT]; MAX_ORDER + 3] {
-        let n = self.x.len();
+        let n = self.x.modes();
         let mut y = [[0.0; MAX_KEPT]; MAX_ORDER + 3];
-        for (i, x) in self.x.iter().enumerate() {
-            y[0][i] = x[0];
-            y[1][i] = x[1];
+        for (i, (q, v)) in self.x.pairs().enumerate() {
+            y[0][i] = q;
+            y[1][i] = v;
         }
         // dᵐ/dtᵐ (V∞ sin ψ).
         let gust = |m: usize| self.gust_derivative(zt, m);
@@ -1101,7 +1094,7 @@ impl Response {
                     binom = binom * (order + 1 - m) as f64 / m as f64;
                 }
                 let g = self.gust_derivative(&zt, m);
-                for j in 0..self.x.len() {
+                for j in 0..self.x.modes() {
                     let [l0, m0, l1, m1] = aero.lift_integrals(j);
                     let qd = y[order + 1 - m][j];
                     let (lw, mw) = if m == 0 {
@@ -1132,16 +1125,35 @@ impl Response {
         }
     }
 
-    /// The order-0 outputs without aerodynamic damping through the [`OutputMap`].
+    /// The response's own order-0 outputs at time `t` into `o`: the tip and root values, the
+    /// lift and their lag parts (the fields of the C API's `rb_outputs` less the pitch), the
+    /// other fields of `o` left as they are. Ours (issue 14): a host that reads only these
+    /// is not charged for the probe, frame and rotor outputs the model completes them with.
+    /// The same values, bit for bit, as [`Response::output_derivatives_into`] at order 0.
+    pub fn own_outputs_into(&self, t: f64, o: &mut Outputs) {
+        if self.aero.is_none() && !self.interpolated() {
+            self.own_values_into(t, o)
+        } else {
+            *o = self.output_sums(t, 0)
+        }
+    }
+
+    /// The order-0 outputs without aerodynamic damping through the [`OutputMap`] (every field).
     fn output_values_into(&self, t: f64, o: &mut Outputs) {
+        *o = Outputs::default();
+        self.own_values_into(t, o);
+    }
+
+    /// The own fields of [`Response::own_outputs_into`] through the [`OutputMap`] (no
+    /// aerodynamic damping, inputs held).
+    fn own_values_into(&self, t: f64, o: &mut Outputs) {
         let z = self.z(t);
         let mut y = [0.0; N_OUT];
         for (zj, row) in z.iter().zip(&self.map.z) {
             axpy(&mut y, *zj, row);
         }
         let (mut tq, mut tv, mut root) = ([0.0; 2], [0.0; 2], [0.0; 3]);
-        for (x, m) in self.x.iter().zip(&self.map.modes) {
-            let (q, v) = (x[0], x[1]);
+        for ((q, v), m) in self.x.pairs().zip(&self.map.modes) {
             for k in 0..2 {
                 tq[k] += m.tip[k] * q;
                 tv[k] += m.tip[k] * v;
@@ -1157,7 +1169,6 @@ impl Response {
         for k in 0..3 {
             y[4 + k] += root[k];
         }
-        *o = Outputs::default();
         o.tip_w = y[0];
         o.tip_w_dot = y[1];
         o.tip_theta = y[2];
@@ -1169,18 +1180,21 @@ impl Response {
         self.lag_values_into(&z, o);
     }
 
-    /// The lag outputs through the lag part of the [`OutputMap`] into `o` (left at zero
-    /// without a lag field).
+    /// The lag outputs through the lag part of the [`OutputMap`] into `o` (zero without a lag
+    /// field).
     fn lag_values_into(&self, z: &[f64; 5], o: &mut Outputs) {
         if !self.lag {
+            o.tip_v = 0.0;
+            o.tip_v_dot = 0.0;
+            o.root_inplane_shear = 0.0;
+            o.root_lag_moment = 0.0;
             return;
         }
         let mut y = [0.0; N_LAG];
         for (zj, row) in z.iter().zip(&self.map.lag_z) {
             axpy_lag(&mut y, *zj, row);
         }
-        for (x, m) in self.x.iter().zip(&self.map.lag_modes) {
-            let (q, v) = (x[0], x[1]);
+        for ((q, v), m) in self.x.pairs().zip(&self.map.lag_modes) {
             y[0] += m.tip * q;
             y[1] += m.tip * v;
             y[2] += m.q[0] * q + m.v[0] * v;

@@ -30,8 +30,16 @@ fn outputs() -> Vec<(u32, Getter)> {
 }
 
 /// The outputs fmi2GetReal serves, in one call; checked equal bit for bit to the same
-/// served one variable per call.
+/// served one variable per call, and to blade 1's own outputs read first on their own (the
+/// cache then holds those alone on the hover path).
 fn served(inst: &mut Instance) -> Vec<f64> {
+    let own: Vec<u32> = outputs()
+        .iter()
+        .filter(|(_, g)| g.is_own())
+        .map(|(v, _)| *v)
+        .collect();
+    let mut first = vec![0.0; own.len()];
+    assert_eq!(inst.get_real(&own, &mut first), Status::Ok);
     let vrs: Vec<u32> = outputs().iter().map(|(v, _)| *v).collect();
     let mut all = vec![0.0; vrs.len()];
     assert_eq!(inst.get_real(&vrs, &mut all), Status::Ok);
@@ -39,6 +47,9 @@ fn served(inst: &mut Instance) -> Vec<f64> {
         let mut one = [0.0];
         assert_eq!(inst.get_real(&[*vr], &mut one), Status::Ok);
         assert_eq!(one[0].to_bits(), all[i].to_bits(), "vr {vr}");
+        if let Some(k) = own.iter().position(|v| v == vr) {
+            assert_eq!(first[k].to_bits(), all[i].to_bits(), "own output vr {vr}");
+        }
     }
     all
 }
@@ -125,8 +136,9 @@ fn an_input_derivative_invalidates() {
     served(&mut inst);
     let r = inst.set_real_input_derivatives(&[vr("rotor.collective")], &[1], &[2.0]);
     assert_eq!(r, Status::Ok);
-    assert!(
-        !inst.outputs.is_fresh(),
+    assert_eq!(
+        inst.outputs.fresh(),
+        Fresh::Nothing,
         "the cache survived an input derivative"
     );
     assert_eq!(bits(&served(&mut inst)), bits(&fresh(&inst)));
@@ -249,5 +261,123 @@ fn served_outputs_equal_uncached_ones_over_runs() {
         assert_eq!(me.set_time(k as f64 * h), Status::Ok);
         assert_eq!(me.set_continuous_states(&x), Status::Ok);
         assert_eq!(bits(&served(&mut me)), bits(&fresh(&me)), "ME step {k}");
+    }
+}
+
+/// Blade 1's own outputs ([`Model::own_outputs_into`]) written over outputs that are all NaN:
+/// every variable marked own ([`OutputGet::Own`]) reads its value from the whole evaluation,
+/// bit for bit, for the hover path (with and without a lag field, with aerodynamic damping,
+/// with moving inputs) and forward flight; and the hover path writes nothing else.
+#[test]
+fn own_outputs_are_exactly_the_own_variables() {
+    use crate::model::{Inputs, Parameters};
+    use crate::response::Outputs as Blade;
+    let nan = f64::NAN;
+    let nan3 = [nan; 3];
+    let nan5 = [nan; 5];
+    // Every field, no `..`: a new field must be added here.
+    let all_nan = Blade {
+        tip_w: nan,
+        tip_w_dot: nan,
+        tip_theta: nan,
+        tip_theta_dot: nan,
+        root_shear: nan,
+        root_flap_moment: nan,
+        root_torque: nan,
+        aero_lift: nan,
+        pitch: nan,
+        tip_v: nan,
+        tip_v_dot: nan,
+        root_inplane_shear: nan,
+        root_lag_moment: nan,
+        root_force: nan3,
+        root_moment: nan3,
+        hub_force: nan3,
+        hub_moment: nan3,
+        flap_angle: nan,
+        lag_angle: nan,
+        azimuth: nan,
+        alpha: nan5,
+        inflow: nan5,
+        error_estimate: nan,
+    };
+    let lag_blade = {
+        use crate::blade::{BeamSection, BladeTable, Station};
+        let sec = BeamSection {
+            mass: 2.5,
+            flap_inertia: 0.002,
+            lag_inertia: 0.008,
+            flap_stiffness: 2200.0,
+            lag_stiffness: 22000.0,
+            torsion_stiffness: 5000.0,
+            axial_stiffness: 1e8,
+            cg_offset: 0.01,
+            ..BeamSection::default()
+        };
+        let st = |s| Station {
+            span_fraction: s,
+            section: sec,
+        };
+        let table = BladeTable::new(vec![st(0.0), st(1.0)], true, true, true).unwrap();
+        Parameters {
+            blade_table: Some(std::sync::Arc::new(table)),
+            pitch_base: 0.3,
+            ..Parameters::default()
+        }
+    };
+    let damped = Parameters {
+        aero_damping: true,
+        ..Parameters::default()
+    };
+    let mut flight = Parameters::default();
+    flight.flight.model = crate::model::flight::AeroModel::BladeElement;
+    let inputs = Inputs::paper(0.02, 3.0, 0.1);
+    for (case, params, rates) in [
+        ("default", Parameters::default(), false),
+        ("lag blade", lag_blade, false),
+        ("aerodynamic damping", damped, false),
+        ("moving inputs", Parameters::default(), true),
+        ("forward flight", flight, false),
+    ] {
+        let mut m = Model::new(params, inputs, 0.0).unwrap();
+        if rates {
+            m.set_input_rates(Inputs::paper_rates([0.01, 2.0, -0.1]))
+                .unwrap();
+        }
+        for _ in 0..7 {
+            m.step(1e-3).unwrap();
+        }
+        let whole = m.outputs();
+        let mut own = crate::model::Outputs {
+            blade: all_nan,
+            ..Default::default()
+        };
+        m.own_outputs_into(&mut own.blade);
+        let mut marked = 0;
+        for v in variables::variables() {
+            let Access::Output(get) = v.access else {
+                continue;
+            };
+            if get.is_own() {
+                marked += 1;
+                let (a, b) = (get.of(&own), get.of(&whole));
+                assert_eq!(a.to_bits(), b.to_bits(), "{case}: {} {a} vs {b}", v.name);
+            }
+        }
+        if matches!(case, "default" | "lag blade") {
+            // The output map's path: the probe, frame and rotor outputs are not evaluated.
+            let b = &own.blade;
+            assert!(m.own_outputs_are_cheaper(), "{case}");
+            for x in [
+                b.alpha[0],
+                b.inflow[4],
+                b.hub_force[2],
+                b.root_moment[0],
+                b.azimuth,
+            ] {
+                assert!(x.is_nan(), "{case}: the own evaluation wrote {x}");
+            }
+        }
+        assert_eq!(marked, 13, "the fields of rb_outputs");
     }
 }

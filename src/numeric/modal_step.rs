@@ -1,0 +1,201 @@
+//! One exact step of n uncoupled two-state modal systems under a load of four harmonics — the
+//! paper response's stepping (`Response::step`; the step matrices are the matrix exponential
+//! of Eqs. 46–49 with the load's harmonics appended, Van Loan's construction):
+//!
+//! for each mode and row r ∈ {0 (q), 1 (q̇)},
+//! x_r ← P_r q + P_{2+r} q̇ + P_{4+r} + P_{6+r} z₁ + P_{8+r} z₂ + P_{10+r} z₃ + P_{12+r} z₄,
+//! evaluated left to right.
+//!
+//! Ours (issue 14): the 14 coefficients are stored as structure of arrays
+//! ([`Coefficients`]: one array per coefficient over the modes) and the state likewise
+//! ([`State`]: q and q̇ as two arrays), padded to whole vectors, so that the loop over the
+//! modes is one vector multiply and add per term for [`LANES`] modes at a time; the kernel is compiled for x86-64 twice,
+//! for the baseline (SSE2, two lanes) and with AVX2 (four lanes), the one the CPU supports
+//! chosen at run time (the `multiversion` crate). Every mode's operations and their order
+//! are those of the scalar expression above, with no fused multiply–add, so both versions
+//! and the scalar expression give the same bits on every machine.
+
+use multiversion::multiversion;
+
+/// The state and the coefficients are padded to a multiple of this many modes (the AVX2
+/// vector width in f64), so that the vector loop covers every mode.
+pub const LANES: usize = 4;
+
+/// Every mode's coefficients, one array per coefficient: `p[k][i]` = P_k of mode i (structure
+/// of arrays, padded with zeros to whole [`LANES`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Coefficients {
+    p: [Vec<f64>; 14],
+}
+
+impl Coefficients {
+    /// `n` modes, all coefficients zero (a padded mode keeps a zero state).
+    pub fn zeros(n: usize) -> Coefficients {
+        Coefficients {
+            p: std::array::from_fn(|_| vec![0.0; n.div_ceil(LANES) * LANES]),
+        }
+    }
+
+    /// Set mode `i`'s coefficients P_0 … P_13.
+    pub fn set(&mut self, i: usize, p: &[f64; 14]) {
+        for (row, v) in self.p.iter_mut().zip(p) {
+            row[i] = *v;
+        }
+    }
+}
+
+/// The modal state (qᵢ, q̇ᵢ) of n modes as two arrays, padded with zeros to whole blocks of
+/// [`LANES`] (the padding stays zero: its coefficients are zero).
+#[derive(Debug, Clone, PartialEq)]
+pub struct State {
+    q: Vec<f64>,
+    v: Vec<f64>,
+    n: usize,
+}
+
+impl State {
+    /// `n` modes at rest.
+    pub fn zeros(n: usize) -> State {
+        let padded = n.div_ceil(LANES) * LANES;
+        State {
+            q: vec![0.0; padded],
+            v: vec![0.0; padded],
+            n,
+        }
+    }
+
+    /// Number of modes.
+    pub fn modes(&self) -> usize {
+        self.n
+    }
+
+    /// (qᵢ, q̇ᵢ).
+    #[inline]
+    pub fn get(&self, i: usize) -> (f64, f64) {
+        (self.q[i], self.v[i])
+    }
+
+    /// Set (qᵢ, q̇ᵢ).
+    #[inline]
+    pub fn set(&mut self, i: usize, (q, v): (f64, f64)) {
+        self.q[i] = q;
+        self.v[i] = v;
+    }
+
+    /// The coordinates q₁ … qₙ.
+    pub fn q(&self) -> &[f64] {
+        &self.q[..self.n]
+    }
+
+    /// The velocities q̇₁ … q̇ₙ.
+    pub fn v(&self) -> &[f64] {
+        &self.v[..self.n]
+    }
+
+    /// Every mode's (qᵢ, q̇ᵢ).
+    pub fn pairs(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
+        self.q().iter().copied().zip(self.v().iter().copied())
+    }
+
+    /// Every mode at rest.
+    pub fn clear(&mut self) {
+        self.q.fill(0.0);
+        self.v.fill(0.0);
+    }
+}
+
+/// Advance every mode of `x` by one step with coefficients `p` (for as many modes) and the
+/// harmonics z = (z₁, z₂, z₃, z₄).
+pub fn step(x: &mut State, p: &Coefficients, z: [f64; 4]) {
+    step_modes(&mut x.q, &mut x.v, &p.p, z);
+}
+
+/// [`step`] on the arrays (as arguments: the compiler knows they do not overlap; cut to one
+/// length: no bounds checks in the loop).
+#[multiversion(targets("x86_64+avx2+fma"))]
+fn step_modes(q: &mut [f64], v: &mut [f64], p: &[Vec<f64>; 14], z: [f64; 4]) {
+    let [z1, z2, z3, z4] = z;
+    let n = p.iter().fold(q.len().min(v.len()), |n, r| n.min(r.len()));
+    let (q, v) = (&mut q[..n], &mut v[..n]);
+    let [p0, p1, p2, p3, p4, p5, p6, p7, p8, p9, p10, p11, p12, p13] = p;
+    let (p0, p1, p2, p3, p4, p5, p6) = (
+        &p0[..n],
+        &p1[..n],
+        &p2[..n],
+        &p3[..n],
+        &p4[..n],
+        &p5[..n],
+        &p6[..n],
+    );
+    let (p7, p8, p9, p10, p11, p12, p13) = (
+        &p7[..n],
+        &p8[..n],
+        &p9[..n],
+        &p10[..n],
+        &p11[..n],
+        &p12[..n],
+        &p13[..n],
+    );
+    for i in 0..n {
+        let (qi, vi) = (q[i], v[i]);
+        // P_r q + P_{2+r} q̇ + P_{4+r} + Σₖ P_{4+2k+r} zₖ, left to right.
+        q[i] =
+            p0[i] * qi + p2[i] * vi + p4[i] + p6[i] * z1 + p8[i] * z2 + p10[i] * z3 + p12[i] * z4;
+        v[i] =
+            p1[i] * qi + p3[i] * vi + p5[i] + p7[i] * z1 + p9[i] * z2 + p11[i] * z3 + p13[i] * z4;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The blocked, dispatched kernel against the scalar expression written out per mode,
+    /// bit for bit, for every count of modes from 0 to 13 (full and partial blocks), over
+    /// 50 steps with coefficients and harmonics of mixed sign and magnitude.
+    #[test]
+    fn equals_the_scalar_expression_bit_for_bit() {
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut rand = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        for n in 0..14 {
+            let coeff: Vec<[f64; 14]> = (0..n)
+                .map(|_| std::array::from_fn(|k| rand() * 10f64.powi(k as i32 % 5 - 2)))
+                .collect();
+            let mut p = Coefficients::zeros(n);
+            for (i, c) in coeff.iter().enumerate() {
+                p.set(i, c);
+            }
+            let mut y: Vec<[f64; 2]> = (0..n).map(|_| [rand(), rand() * 30.0]).collect();
+            let mut x = State::zeros(n);
+            for (i, s) in y.iter().enumerate() {
+                x.set(i, (s[0], s[1]));
+            }
+            for _ in 0..50 {
+                let z = [rand(), rand(), rand(), rand()];
+                step(&mut x, &p, z);
+                for (s, c) in y.iter_mut().zip(&coeff) {
+                    let (q, v) = (s[0], s[1]);
+                    for r in 0..2 {
+                        s[r] = c[r] * q
+                            + c[2 + r] * v
+                            + c[4 + r]
+                            + c[6 + r] * z[0]
+                            + c[8 + r] * z[1]
+                            + c[10 + r] * z[2]
+                            + c[12 + r] * z[3];
+                    }
+                }
+            }
+            for (a, b) in x.pairs().zip(&y) {
+                assert_eq!(a.0.to_bits(), b[0].to_bits(), "{n} modes");
+                assert_eq!(a.1.to_bits(), b[1].to_bits(), "{n} modes");
+            }
+            assert_eq!(x.pairs().count(), n);
+        }
+    }
+}
