@@ -136,6 +136,7 @@ bench: venv fmu
 	    -o $(BENCH_DIR)/$$1.so bench/trivial/trivial.c || exit 1; done
 	$(PY) bench/trivial/package.py $(BENCH_DIR) $(BENCH_DIR)/Trivial.so $(BENCH_DIR)/TrivialAny.so fmu/RotorBlade.fmu
 	$(CC) -std=c11 -Wall -Wextra -Werror -O3 -o $(BENCH_DIR)/floor bench/floor.c -lm
+	$(CC) -std=c11 -Wall -Wextra -Werror -O3 -mavx2 -mfma -o $(BENCH_DIR)/floor_avx2 bench/floor.c -lm
 	$(CC) -std=c11 -Wall -Wextra -Werror -O2 -I"$(FMI_HEADERS)" -o $(BENCH_DIR)/fmi_bench \
 	    bench/fmi_bench.c -ldl -lm
 	$(CC) -std=c11 -Wall -Wextra -Werror -O2 \

@@ -61,6 +61,7 @@ FMI_BENCH = ROOT / "target" / "bench" / "fmi_bench"
 # The per-step FMI path of issue 14 (bench/fmi_getreal_bench.c): one call of 7 vs 7 calls.
 FMI_GETREAL_BENCH = ROOT / "target" / "bench" / "fmi_getreal_bench"
 FLOOR = ROOT / "target" / "bench" / "floor"
+FLOOR_AVX2 = ROOT / "target" / "bench" / "floor_avx2"
 # The real blade of part 5: BModes certification blade 1 (21 stations, non-uniform), its main
 # .bmi file, as the FMU ships it under resources/ (and, absolute, for the C API).
 REAL_BLADE = "blades/certtest01_nonunif_blade/Test01_nonunif_blade.bmi"
@@ -227,6 +228,16 @@ def floor(quick):
         out[kind] = json.loads(r.stdout)
     # The table's floor is the issue's statement of it (dense).
     out.update({k: out["dense"][k] for k in ("ns_per_step_min", "ns_per_step")})
+    # For information (no target): the same floor built for AVX2 + FMA (-mavx2 -mfma, GCC
+    # contracting to fused multiply-adds), where the CPU has them; RotorBlade chooses its AVX2
+    # kernels at run time (without fused operations, for the same bits everywhere).
+    cpuinfo = pathlib.Path("/proc/cpuinfo")
+    flags = cpuinfo.read_text() if cpuinfo.exists() else ""
+    if FLOOR_AVX2.exists() and " avx2" in flags and " fma" in flags:
+        r = subprocess.run([str(FLOOR_AVX2), "100000" if quick else "1000000", "5", "dense"],
+                           capture_output=True, text=True)
+        if r.returncode == 0:
+            out["dense_avx2"] = json.loads(r.stdout)
     return out
 
 
@@ -626,6 +637,12 @@ def report(results):
                 fmt_ns(sparse["ns_per_step_min"]), fmt_ns(sparse["ns_per_step"]))
             row("FMI    ratio one call of the outputs / sparse floor",
                 f"{rb['one_call_ns_min'] / sparse['ns_per_step_min']:.2f} x")
+            if "dense_avx2" in fl:
+                avx = fl["dense_avx2"]
+                row("Floor   the 9 x 25 floor built for AVX2 + FMA (information)",
+                    fmt_ns(avx["ns_per_step_min"]), fmt_ns(avx["ns_per_step"]))
+                row("FMI    ratio one call of the outputs / AVX2 + FMA floor",
+                    f"{rb['one_call_ns_min'] / avx['ns_per_step_min']:.2f} x")
             ratio = rb["one_call_ns_min"] / fl["ns_per_step_min"]
             row("FMI    ratio one call of the outputs / floor", f"{ratio:.2f} x", "",
                 f"<= {TARGETS['floor_fmi']:g} x", ratio <= TARGETS["floor_fmi"])

@@ -159,15 +159,22 @@ impl OutputCache {
     fn get(&mut self, model: &Model, get: &OutputGet) -> &Outputs {
         let need = if get.is_own() { Fresh::Own } else { Fresh::All };
         if self.fresh < need {
-            if need == Fresh::Own && model.own_outputs_are_cheaper() {
-                model.own_outputs_into(&mut self.value.blade);
-                self.fresh = Fresh::Own;
-            } else {
-                model.outputs_into(&mut self.value);
-                self.fresh = Fresh::All;
-            }
+            self.fill(model, need);
         }
         &self.value
+    }
+
+    /// Evaluate at least `need` into the cache (out of line: fmi2GetReal's loop over the
+    /// value references stays small for the reads the cache serves).
+    #[inline(never)]
+    fn fill(&mut self, model: &Model, need: Fresh) {
+        if need == Fresh::Own && model.own_outputs_are_cheaper() {
+            model.own_outputs_into(&mut self.value.blade);
+            self.fresh = Fresh::Own;
+        } else {
+            model.outputs_into(&mut self.value);
+            self.fresh = Fresh::All;
+        }
     }
 }
 
@@ -564,6 +571,7 @@ impl Instance {
     }
 
     /// fmi2GetReal.
+    #[inline]
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Status {
         const F: &str = "fmi2GetReal";
         if let Err(s) = self.ready_to_get_vrs(F, vrs) {
@@ -579,10 +587,7 @@ impl Instance {
                 Access::Input(k) => self.core.inputs[k],
                 Access::Output(_) | Access::Calculated(..) | Access::Local(..) => {
                     let Some(model) = self.core.model.as_ref() else {
-                        return self.error(&format!(
-                            "{F}: {} has no value: the model failed to initialize",
-                            v.name
-                        ));
+                        return self.no_value(F, v);
                     };
                     let value = match v.access {
                         // Evaluated once after a change, on the first output asked for.
@@ -593,11 +598,7 @@ impl Instance {
                     // The last guard: never a non-finite output or state with fmi2OK (the
                     // calculated parameters document their NaN for "not found").
                     if !value.is_finite() && !matches!(v.access, Access::Calculated(..)) {
-                        return self.error(&format!(
-                            "{F}: {} evaluated to {value}: the parameters and inputs lie \
-                             outside what the model represents",
-                            v.name
-                        ));
+                        return self.not_finite(F, v, value);
                     }
                     value
                 }
@@ -605,6 +606,28 @@ impl Instance {
             };
         }
         Status::Ok
+    }
+
+    /// The error of a computed value asked for without a model (out of line: the gets stay
+    /// small).
+    #[cold]
+    #[inline(never)]
+    fn no_value(&self, function: &str, v: &variables::Variable) -> Status {
+        self.error(&format!(
+            "{function}: {} has no value: the model failed to initialize",
+            v.name
+        ))
+    }
+
+    /// The error of a non-finite output or state.
+    #[cold]
+    #[inline(never)]
+    fn not_finite(&self, function: &str, v: &variables::Variable, value: f64) -> Status {
+        self.error(&format!(
+            "{function}: {} evaluated to {value}: the parameters and inputs lie outside what \
+             the model represents",
+            v.name
+        ))
     }
 
     /// fmi2GetInteger (Integer and Enumeration variables).
@@ -622,12 +645,7 @@ impl Instance {
                 Access::Integer(get, _) => get(&self.core.params),
                 Access::CalculatedInteger(get, i) => match self.core.model.as_ref() {
                     Some(model) => get(model, i),
-                    None => {
-                        return self.error(&format!(
-                            "{F}: {} has no value: the model failed to initialize",
-                            v.name
-                        ));
-                    }
+                    None => return self.no_value(F, v),
                 },
                 _ => unreachable!("base type checked"),
             };

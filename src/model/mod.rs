@@ -128,6 +128,8 @@ pub struct Model {
     airfoil: Option<Arc<crate::aero::table::AirfoilTable>>,
     /// Rates of every input over the next steps (interpolated inputs).
     input_rates: Inputs,
+    /// Whether any of `input_rates` is non-zero (set with them: the step asks it each time).
+    moving: bool,
     time: f64,
     /// Model Exchange: the values of the declared states no blade uses (modes past
     /// `solver.modes`, blades past `rotor.blades`, the inflow states without dynamic
@@ -261,6 +263,7 @@ impl Model {
             extras,
             airfoil,
             input_rates: Inputs::ZERO,
+            moving: false,
             time: start_time,
             spare: Vec::new(),
         };
@@ -517,6 +520,7 @@ impl Model {
         self.check_response_takes(&inputs, &rates)?;
         self.inputs = inputs;
         self.input_rates = rates;
+        self.moving = rates != Inputs::ZERO;
         self.apply_inputs();
         Ok(())
     }
@@ -564,6 +568,11 @@ impl Model {
     /// ones at the last [`Model::set_omega`]): a model rebuilt from them derives the same.
     pub fn trim_inputs(&self) -> &Inputs {
         &self.trim_inputs
+    }
+
+    /// Whether the inputs move along non-zero rates over the next steps.
+    pub fn inputs_moving(&self) -> bool {
+        self.moving
     }
 
     /// The rates the inputs move along (zero unless set by [`Model::set_input_rates`]; they
@@ -718,8 +727,8 @@ impl Model {
     /// Advance from the current time by `dt` with the inputs held.
     pub fn step(&mut self, dt: f64) -> Result<(), ModelError> {
         check("communicationStepSize", dt, dt > 0.0, "must be positive")?;
-        let moving = self.input_rates != Inputs::ZERO;
-        let mut next = self.inputs;
+        let moving = self.moving;
+        let mut next = Inputs::ZERO;
         if moving {
             // The inputs move along their rates; they must stay in the range fmi2SetReal
             // enforces, at the end of the step (they are linear over it). On error nothing

@@ -10,6 +10,7 @@
 //! - [`lanczos`]: shift-invert Lanczos; [`eigen`]: the lowest eigenpairs of a pencil;
 //! - [`static_solve`]: `K u = f` with iterative refinement;
 //! - [`lawson`]: Lawson's integrating-factor RK4 for forced modal oscillators;
+//! - [`modal_map`]: a linear map of the modal state (the outputs), AVX2 at run time;
 //! - [`modal_step`]: the exact step of uncoupled modal oscillators under harmonics, blocked
 //!   for SIMD with a run-time choice of AVX2;
 //! - [`newton`]: Newton–chord iteration with a difference Jacobian and a step bound.
@@ -22,6 +23,7 @@ pub(crate) mod eigen;
 pub(crate) mod inertia;
 pub(crate) mod lanczos;
 pub(crate) mod lawson;
+pub(crate) mod modal_map;
 pub(crate) mod modal_step;
 pub(crate) mod newton;
 pub mod static_solve;

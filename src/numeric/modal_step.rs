@@ -8,7 +8,7 @@
 //!
 //! Ours (issue 14): the 14 coefficients are stored as structure of arrays
 //! ([`Coefficients`]: one array per coefficient over the modes) and the state likewise
-//! ([`State`]: q and q̇ as two arrays), padded to whole vectors, so that the loop over the
+//! ([`State`]: q and q̇ as two arrays, padded to whole vectors), so that the loop over the
 //! modes is one vector multiply and add per term for [`LANES`] modes at a time; the kernel is compiled for x86-64 twice,
 //! for the baseline (SSE2, two lanes) and with AVX2 (four lanes), the one the CPU supports
 //! chosen at run time (the `multiversion` crate). Every mode's operations and their order
@@ -21,22 +21,26 @@ use multiversion::multiversion;
 /// vector width in f64), so that the vector loop covers every mode.
 pub const LANES: usize = 4;
 
+/// Most modes a [`Coefficients`] holds.
+pub const MAX_MODES: usize = 64;
+
 /// Every mode's coefficients, one array per coefficient: `p[k][i]` = P_k of mode i (structure
-/// of arrays, padded with zeros to whole [`LANES`]).
+/// of arrays; unused modes zero). The arrays have a fixed length, so that the kernel reaches
+/// all 14 from one address with constant offsets.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Coefficients {
-    p: [Vec<f64>; 14],
+    p: Box<[[f64; MAX_MODES]; 14]>,
 }
 
 impl Coefficients {
-    /// `n` modes, all coefficients zero (a padded mode keeps a zero state).
-    pub fn zeros(n: usize) -> Coefficients {
+    /// All coefficients zero (a mode without coefficients keeps a zero state).
+    pub fn zeros() -> Coefficients {
         Coefficients {
-            p: std::array::from_fn(|_| vec![0.0; n.div_ceil(LANES) * LANES]),
+            p: Box::new([[0.0; MAX_MODES]; 14]),
         }
     }
 
-    /// Set mode `i`'s coefficients P_0 … P_13.
+    /// Set mode `i`'s coefficients P_0 … P_13 (`i` < [`MAX_MODES`]).
     pub fn set(&mut self, i: usize, p: &[f64; 14]) {
         for (row, v) in self.p.iter_mut().zip(p) {
             row[i] = *v;
@@ -107,42 +111,41 @@ impl State {
 /// Advance every mode of `x` by one step with coefficients `p` (for as many modes) and the
 /// harmonics z = (z₁, z₂, z₃, z₄).
 pub fn step(x: &mut State, p: &Coefficients, z: [f64; 4]) {
-    step_modes(&mut x.q, &mut x.v, &p.p, z);
+    let [z1, z2, z3, z4] = z;
+    step_modes(&mut x.q, &mut x.v, &p.p, z1, z2, z3, z4);
 }
 
-/// [`step`] on the arrays (as arguments: the compiler knows they do not overlap; cut to one
-/// length: no bounds checks in the loop).
+/// [`step`] on the arrays (as arguments: the compiler knows they do not overlap; the
+/// harmonics in registers, not an array the callee reloads from the caller's fresh stores).
 #[multiversion(targets("x86_64+avx2+fma"))]
-fn step_modes(q: &mut [f64], v: &mut [f64], p: &[Vec<f64>; 14], z: [f64; 4]) {
-    let [z1, z2, z3, z4] = z;
-    let n = p.iter().fold(q.len().min(v.len()), |n, r| n.min(r.len()));
+fn step_modes(
+    q: &mut [f64],
+    v: &mut [f64],
+    p: &[[f64; MAX_MODES]; 14],
+    z1: f64,
+    z2: f64,
+    z3: f64,
+    z4: f64,
+) {
+    let n = q.len().min(v.len()).min(MAX_MODES);
     let (q, v) = (&mut q[..n], &mut v[..n]);
-    let [p0, p1, p2, p3, p4, p5, p6, p7, p8, p9, p10, p11, p12, p13] = p;
-    let (p0, p1, p2, p3, p4, p5, p6) = (
-        &p0[..n],
-        &p1[..n],
-        &p2[..n],
-        &p3[..n],
-        &p4[..n],
-        &p5[..n],
-        &p6[..n],
-    );
-    let (p7, p8, p9, p10, p11, p12, p13) = (
-        &p7[..n],
-        &p8[..n],
-        &p9[..n],
-        &p10[..n],
-        &p11[..n],
-        &p12[..n],
-        &p13[..n],
-    );
     for i in 0..n {
         let (qi, vi) = (q[i], v[i]);
         // P_r q + P_{2+r} q̇ + P_{4+r} + Σₖ P_{4+2k+r} zₖ, left to right.
-        q[i] =
-            p0[i] * qi + p2[i] * vi + p4[i] + p6[i] * z1 + p8[i] * z2 + p10[i] * z3 + p12[i] * z4;
-        v[i] =
-            p1[i] * qi + p3[i] * vi + p5[i] + p7[i] * z1 + p9[i] * z2 + p11[i] * z3 + p13[i] * z4;
+        q[i] = p[0][i] * qi
+            + p[2][i] * vi
+            + p[4][i]
+            + p[6][i] * z1
+            + p[8][i] * z2
+            + p[10][i] * z3
+            + p[12][i] * z4;
+        v[i] = p[1][i] * qi
+            + p[3][i] * vi
+            + p[5][i]
+            + p[7][i] * z1
+            + p[9][i] * z2
+            + p[11][i] * z3
+            + p[13][i] * z4;
     }
 }
 
@@ -162,11 +165,11 @@ mod tests {
             seed ^= seed << 17;
             (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
         };
-        for n in 0..14 {
+        for n in (0..14).chain([MAX_MODES - 1, MAX_MODES]) {
             let coeff: Vec<[f64; 14]> = (0..n)
                 .map(|_| std::array::from_fn(|k| rand() * 10f64.powi(k as i32 % 5 - 2)))
                 .collect();
-            let mut p = Coefficients::zeros(n);
+            let mut p = Coefficients::zeros();
             for (i, c) in coeff.iter().enumerate() {
                 p.set(i, c);
             }

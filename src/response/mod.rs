@@ -41,7 +41,7 @@
 mod aero_damping;
 mod functionals;
 
-use crate::numeric::modal_step;
+use crate::numeric::{modal_map, modal_step};
 use crate::structure::fem::{FeModel, Modes};
 use aero_damping::AeroDamping;
 pub(crate) use functionals::{Functionals, Sums};
@@ -428,27 +428,18 @@ const N_OUT: usize = 8;
 /// for speed; equal to the general path to rounding).
 #[derive(Debug, Clone, Default)]
 struct OutputMap {
-    /// Per mode, the non-zero entries of Qᵢ and Vᵢ: (tip w, tip θ) (Q at outputs 0, 2 and V
-    /// at 1, 3, the same values), then Q and V at the root loads 4..7 (none reach the lift).
-    modes: Vec<ModeRow>,
+    /// Per mode, the rows Qᵢ and Vᵢ (tip w, θ at outputs 0, 2 on q and at 1, 3 on q̇, the
+    /// same values; the root loads 4..7 on both; none reach the lift, output 7).
+    modes: Vec<modal_map::Rows<N_OUT>>,
     z: [[f64; N_OUT]; 5],
     /// The lag outputs (tip v, v̇, in-plane shear, lag moment) in the same form, for a blade
     /// with a lag field only (empty otherwise).
-    lag_modes: Vec<LagRow>,
+    lag_modes: Vec<modal_map::Rows<N_LAG>>,
     lag_z: [[f64; N_LAG]; 5],
 }
 
 /// Number of lag outputs in the [`OutputMap`]: tip v, v̇, in-plane shear, lag moment.
 const N_LAG: usize = 4;
-
-/// The non-zero entries of one mode's lag rows: Q of tip v (= V of tip v̇), Q and V of the
-/// in-plane shear and the lag moment.
-#[derive(Debug, Clone, Copy, Default)]
-struct LagRow {
-    tip: f64,
-    q: [f64; 2],
-    v: [f64; 2],
-}
 
 /// How one shape's functionals enter the lag outputs (as [`output_rows`] for the others).
 fn lag_rows(f: &Functionals) -> ([f64; N_LAG], [f64; N_LAG], [f64; N_LAG]) {
@@ -462,14 +453,6 @@ fn axpy_lag(acc: &mut [f64; N_LAG], s: f64, row: &[f64; N_LAG]) {
     for (a, r) in acc.iter_mut().zip(row) {
         *a += s * r;
     }
-}
-
-/// The non-zero entries of one mode's rows of the [`OutputMap`].
-#[derive(Debug, Clone, Copy, Default)]
-struct ModeRow {
-    tip: [f64; 2],
-    q_root: [f64; 3],
-    v_root: [f64; 3],
 }
 
 /// How one shape's functionals enter the outputs through its coordinate, velocity and
@@ -498,7 +481,7 @@ fn axpy(acc: &mut [f64; N_OUT], s: f64, row: &[f64; N_OUT]) {
 }
 
 /// Largest number of kept modes (stack scratch in the output evaluation).
-const MAX_KEPT: usize = 64;
+const MAX_KEPT: usize = modal_step::MAX_MODES;
 /// Highest output derivative order evaluated.
 const MAX_ORDER: usize = 3;
 
@@ -604,7 +587,7 @@ impl Response {
             steps: Vec::with_capacity(n),
             step_h: f64::NAN,
             steps_full: false,
-            combined: modal_step::Coefficients::zeros(n),
+            combined: modal_step::Coefficients::zeros(),
             combined_valid: false,
             aero,
             map: OutputMap::default(),
@@ -619,21 +602,14 @@ impl Response {
             axpy(&mut mv, -2.0 * zeta * wi, &a);
             debug_assert!(mq[1] == 0.0 && mq[3] == 0.0 && mv[0] == 0.0 && mv[2] == 0.0);
             debug_assert!(mq[7] == 0.0 && mv[7] == 0.0 && mq[0] == mv[1] && mq[2] == mv[3]);
-            r.map.modes.push(ModeRow {
-                tip: [mq[0], mq[2]],
-                q_root: [mq[4], mq[5], mq[6]],
-                v_root: [mv[4], mv[5], mv[6]],
-            });
+            r.map.modes.push([mq, mv]);
             if r.lag {
                 let (q, v, a) = lag_rows(m);
                 let (mut lq, mut lv) = (q, v);
                 axpy_lag(&mut lq, -wi * wi, &a);
                 axpy_lag(&mut lv, -2.0 * zeta * wi, &a);
-                r.map.lag_modes.push(LagRow {
-                    tip: lq[0],
-                    q: [lq[2], lq[3]],
-                    v: [lv[2], lv[3]],
-                });
+                debug_assert!(lq[1] == 0.0 && lv[0] == 0.0 && lq[0] == lv[1]);
+                r.map.lag_modes.push([lq, lv]);
             }
         }
         r.rebuild_load(load);
@@ -1148,27 +1124,16 @@ impl Response {
     /// aerodynamic damping, inputs held).
     fn own_values_into(&self, t: f64, o: &mut Outputs) {
         let z = self.z(t);
-        let mut y = [0.0; N_OUT];
-        for (zj, row) in z.iter().zip(&self.map.z) {
-            axpy(&mut y, *zj, row);
-        }
-        let (mut tq, mut tv, mut root) = ([0.0; 2], [0.0; 2], [0.0; 3]);
-        for ((q, v), m) in self.x.pairs().zip(&self.map.modes) {
-            for k in 0..2 {
-                tq[k] += m.tip[k] * q;
-                tv[k] += m.tip[k] * v;
-            }
-            for ((r, a), b) in root.iter_mut().zip(&m.q_root).zip(&m.v_root) {
-                *r += a * q + b * v;
-            }
-        }
-        y[0] += tq[0];
-        y[1] += tv[0];
-        y[2] += tq[1];
-        y[3] += tv[1];
-        for k in 0..3 {
-            y[4 + k] += root[k];
-        }
+        // The lift (output 7) has no modal part.
+        const FREE: [bool; N_OUT] = [false, false, false, false, false, false, false, true];
+        let y = modal_map::eval8(
+            &z,
+            &self.map.z,
+            self.x.q(),
+            self.x.v(),
+            &self.map.modes,
+            &FREE,
+        );
         o.tip_w = y[0];
         o.tip_w_dot = y[1];
         o.tip_theta = y[2];
@@ -1194,12 +1159,7 @@ impl Response {
         for (zj, row) in z.iter().zip(&self.map.lag_z) {
             axpy_lag(&mut y, *zj, row);
         }
-        for ((q, v), m) in self.x.pairs().zip(&self.map.lag_modes) {
-            y[0] += m.tip * q;
-            y[1] += m.tip * v;
-            y[2] += m.q[0] * q + m.v[0] * v;
-            y[3] += m.q[1] * q + m.v[1] * v;
-        }
+        modal_map::add4(&mut y, self.x.q(), self.x.v(), &self.map.lag_modes);
         o.tip_v = y[0];
         o.tip_v_dot = y[1];
         o.root_inplane_shear = y[2];

@@ -59,7 +59,9 @@ impl Instance {
         model.set_time(current);
         let result = model.step(step);
         // Interpolated inputs stand at their end-of-step values.
-        self.core.inputs = *model.inputs();
+        if model.inputs_moving() {
+            self.core.inputs = *model.inputs();
+        }
         match result {
             Ok(()) => Status::Ok,
             Err(e) => self.error(&format!("{F}: {e}")),
