@@ -9,11 +9,12 @@
 //! Ours (issue 14): the 14 coefficients are stored as structure of arrays
 //! ([`Coefficients`]: one array per coefficient over the modes) and the state likewise
 //! ([`State`]: q and q̇ as two arrays, padded to whole vectors), so that the loop over the
-//! modes is one vector multiply and add per term for [`LANES`] modes at a time; the kernel is compiled for x86-64 twice,
-//! for the baseline (SSE2, two lanes) and with AVX2 (four lanes), the one the CPU supports
-//! chosen at run time (the `multiversion` crate). Every mode's operations and their order
-//! are those of the scalar expression above, with no fused multiply–add, so both versions
-//! and the scalar expression give the same bits on every machine.
+//! modes is one vector multiply and add per term for [`LANES`] modes at a time. The kernel is
+//! compiled for x86-64 twice, for the baseline (SSE2, two lanes) and with AVX2 (four lanes),
+//! the one the CPU supports chosen at run time (the `multiversion` crate). Every mode's
+//! operations and their order are those of the scalar expression above, with no fused
+//! multiply–add, so both versions and the scalar expression give the same bits on every
+//! machine.
 
 use multiversion::multiversion;
 
@@ -117,7 +118,7 @@ pub fn step(x: &mut State, p: &Coefficients, z: [f64; 4]) {
 
 /// [`step`] on the arrays (as arguments: the compiler knows they do not overlap; the
 /// harmonics in registers, not an array the callee reloads from the caller's fresh stores).
-#[multiversion(targets("x86_64+avx2+fma"))]
+#[multiversion(targets("x86_64+avx2"))]
 fn step_modes(
     q: &mut [f64],
     v: &mut [f64],

@@ -1126,13 +1126,16 @@ impl Response {
         let z = self.z(t);
         // The lift (output 7) has no modal part.
         const FREE: [bool; N_OUT] = [false, false, false, false, false, false, false, true];
-        let y = modal_map::eval8(
+        let lag = self
+            .lag
+            .then_some((&self.map.lag_z, &self.map.lag_modes[..]));
+        let (y, l) = modal_map::eval(
             &z,
-            &self.map.z,
             self.x.q(),
             self.x.v(),
-            &self.map.modes,
+            (&self.map.z, &self.map.modes),
             &FREE,
+            lag,
         );
         o.tip_w = y[0];
         o.tip_w_dot = y[1];
@@ -1142,28 +1145,11 @@ impl Response {
         o.root_flap_moment = y[5];
         o.root_torque = y[6];
         o.aero_lift = y[7];
-        self.lag_values_into(&z, o);
-    }
-
-    /// The lag outputs through the lag part of the [`OutputMap`] into `o` (zero without a lag
-    /// field).
-    fn lag_values_into(&self, z: &[f64; 5], o: &mut Outputs) {
-        if !self.lag {
-            o.tip_v = 0.0;
-            o.tip_v_dot = 0.0;
-            o.root_inplane_shear = 0.0;
-            o.root_lag_moment = 0.0;
-            return;
-        }
-        let mut y = [0.0; N_LAG];
-        for (zj, row) in z.iter().zip(&self.map.lag_z) {
-            axpy_lag(&mut y, *zj, row);
-        }
-        modal_map::add4(&mut y, self.x.q(), self.x.v(), &self.map.lag_modes);
-        o.tip_v = y[0];
-        o.tip_v_dot = y[1];
-        o.root_inplane_shear = y[2];
-        o.root_lag_moment = y[3];
+        // Zero without a lag field.
+        o.tip_v = l[0];
+        o.tip_v_dot = l[1];
+        o.root_inplane_shear = l[2];
+        o.root_lag_moment = l[3];
     }
 
     /// ∫₀ˡ x·xᵏ dx.
