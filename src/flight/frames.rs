@@ -54,10 +54,35 @@ impl Triad {
 }
 
 /// ψ wrapped to [0, 2π) (`rem_euclid` alone can return 2π for a tiny negative ψ).
+///
+/// The remainder of ψ by 2π is exact (IEEE fmod), and so is the reduction used for
+/// 0 ≤ ψ < 2²⁶·2π (ours, issue 14: the software `fmod` cost as much as the rest of the frame
+/// loads): with 2π = T_hi + T_lo split Cody–Waite style (T_hi the 27 leading bits, T_lo the
+/// remaining 26, so T_hi + T_lo is 2π's double exactly), n·T_hi and n·T_lo are exact for
+/// n < 2²⁶, ψ − n·T_hi is exact by Sterbenz's lemma, and the last subtraction is exact because
+/// its result, ψ − n·2π, is the exact remainder, a double. So it returns the same bits as
+/// `rem_euclid` (checked against it in the tests).
 pub fn wrap_azimuth(psi: f64) -> f64 {
     use std::f64::consts::TAU;
     if (0.0..TAU).contains(&psi) {
         return psi;
+    }
+    const T_HI: f64 = f64::from_bits(TAU.to_bits() & !((1u64 << 26) - 1));
+    const T_LO: f64 = TAU - T_HI;
+    const N_MAX: f64 = (1u64 << 26) as f64;
+    if psi > 0.0 && psi < N_MAX * TAU {
+        let mut n = (psi / TAU).floor();
+        // The quotient rounds: n may be one off.
+        for _ in 0..2 {
+            let r = (psi - n * T_HI) - n * T_LO;
+            if r < 0.0 {
+                n -= 1.0;
+            } else if r >= TAU {
+                n += 1.0;
+            } else {
+                return r;
+            }
+        }
     }
     let w = psi.rem_euclid(TAU);
     if w >= TAU { 0.0 } else { w }
@@ -83,6 +108,43 @@ mod tests {
         assert_eq!(wrap_azimuth(-1e-17), 0.0);
         assert!((wrap_azimuth(TAU + 0.5) - 0.5).abs() < 1e-15);
         assert!((wrap_azimuth(-0.5) - (TAU - 0.5)).abs() < 1e-15);
+    }
+
+    /// The Cody–Waite reduction against `rem_euclid` (the exact fmod), bit for bit: ψ = Ωt at
+    /// the default rotor speed over 10⁶ steps of 1 ms and at long times, ψ just below, at and
+    /// above multiples of 2π up to the 2²⁶ limit and past it, and random ψ over 1 … 10⁹ rad.
+    #[test]
+    fn the_fast_wrap_equals_the_exact_remainder() {
+        use std::f64::consts::TAU;
+        let exact = |p: f64| {
+            let w = p.rem_euclid(TAU);
+            if w >= TAU { 0.0 } else { w }
+        };
+        let mut cases = Vec::new();
+        let mut t = 0.0;
+        for _ in 0..1_000_000 {
+            t += 1e-3;
+            cases.push(44.4 * t);
+        }
+        for k in [
+            1.0, 2.0, 3.0, 7.0, 1e3, 123456.0, 1e6, 3e7, 67108863.0, 67108864.0, 1e8,
+        ] {
+            let m = k * TAU;
+            for p in [m, m.next_up(), m.next_down(), m + 1e-9, m - 1e-9, m + 3.0] {
+                cases.push(p);
+            }
+        }
+        let mut seed = 0x243f_6a88_85a3_08d3u64;
+        for _ in 0..200_000 {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            let u = (seed >> 11) as f64 / (1u64 << 53) as f64;
+            cases.push(10f64.powf(9.0 * u));
+        }
+        for p in cases {
+            assert_eq!(wrap_azimuth(p).to_bits(), exact(p).to_bits(), "psi = {p:e}");
+        }
     }
 
     #[test]

@@ -114,7 +114,10 @@ pub struct Instance {
     states_changed: bool,
     /// The outputs at the model's current time, state and inputs, evaluated by the first
     /// fmi2GetReal of an output after a change and served to every later one (ours, issue
-    /// 14: a host reading seven outputs in seven calls pays one evaluation). Cleared by every
+    /// 14: a host reading seven outputs in seven calls pays one evaluation). A call that
+    /// reads only blade 1's own outputs evaluates only those; the first later read of another
+    /// output evaluates them all (a host that reads both kinds in separate calls pays the own
+    /// ones twice). Cleared by every
     /// call that can change an output ([`Instance::outputs_changed`]): a step, a set of an
     /// input, an input derivative or a tunable parameter, fmi2SetTime and
     /// fmi2SetContinuousStates, a rebuilt model, an FMU-state restore, fmi2Reset, a caught
@@ -124,10 +127,38 @@ pub struct Instance {
 
 /// The cached outputs and how many of them are for the model as it is now (filled in
 /// place).
-#[derive(Default)]
 pub(crate) struct OutputCache {
     fresh: Fresh,
     value: Outputs,
+    /// Bit `vr` set: value reference `vr` is an output other than blade 1's own (a bit set
+    /// per instance, so that a miss tells at a few instructions per value reference whether
+    /// the call needs all outputs).
+    others: Vec<u64>,
+    /// Evaluations so far (the tests count them).
+    #[cfg(test)]
+    pub(crate) fills: u32,
+}
+
+impl Default for OutputCache {
+    fn default() -> OutputCache {
+        let table = variables::variables();
+        let top = table.iter().map(|v| v.vr as usize).max().unwrap_or(0);
+        let mut others = vec![0u64; top / 64 + 1];
+        for v in table {
+            if let Access::Output(get) = v.access
+                && !get.is_own()
+            {
+                others[v.vr as usize / 64] |= 1 << (v.vr % 64);
+            }
+        }
+        OutputCache {
+            fresh: Fresh::Nothing,
+            value: Outputs::default(),
+            others,
+            #[cfg(test)]
+            fills: 0,
+        }
+    }
 }
 
 /// What of the [`OutputCache`] is current: nothing, blade 1's own outputs
@@ -154,20 +185,40 @@ impl OutputCache {
     }
 
     /// The outputs now, at least those `get` reads: the cached ones, or evaluated once into
-    /// the cache (blade 1's own alone when that is all `get` needs and costs less).
+    /// the cache — blade 1's own alone when that is all `get` and the rest of the call
+    /// (`rest`, the value references still to be read) need and costs less, so that one call
+    /// evaluates once.
     #[inline]
-    fn get(&mut self, model: &Model, get: &OutputGet) -> &Outputs {
+    fn get(&mut self, model: &Model, get: &OutputGet, rest: &[u32]) -> &Outputs {
         let need = if get.is_own() { Fresh::Own } else { Fresh::All };
         if self.fresh < need {
+            let need = if need == Fresh::Own && !self.reads_others(rest) {
+                Fresh::Own
+            } else {
+                Fresh::All
+            };
             self.fill(model, need);
         }
         &self.value
+    }
+
+    /// Whether any of `vrs` is an output other than blade 1's own.
+    fn reads_others(&self, vrs: &[u32]) -> bool {
+        vrs.iter().any(|&vr| {
+            self.others
+                .get(vr as usize / 64)
+                .is_some_and(|w| w & (1 << (vr % 64)) != 0)
+        })
     }
 
     /// Evaluate at least `need` into the cache (out of line: fmi2GetReal's loop over the
     /// value references stays small for the reads the cache serves).
     #[inline(never)]
     fn fill(&mut self, model: &Model, need: Fresh) {
+        #[cfg(test)]
+        {
+            self.fills += 1;
+        }
         if need == Fresh::Own && model.own_outputs_are_cheaper() {
             model.own_outputs_into(&mut self.value.blade);
             self.fresh = Fresh::Own;
@@ -570,14 +621,15 @@ impl Instance {
         })
     }
 
-    /// fmi2GetReal.
-    #[inline]
+    /// fmi2GetReal (inlined into the exported function: the per-variable reads of issue 14
+    /// pay no second call).
+    #[inline(always)]
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Status {
         const F: &str = "fmi2GetReal";
         if let Err(s) = self.ready_to_get_vrs(F, vrs) {
             return s;
         }
-        for (vr, out) in vrs.iter().zip(values.iter_mut()) {
+        for (k, (vr, out)) in vrs.iter().zip(values.iter_mut()).enumerate() {
             let v = match self.variable(F, *vr, BaseType::Real) {
                 Ok(v) => v,
                 Err(s) => return s,
@@ -591,7 +643,7 @@ impl Instance {
                     };
                     let value = match v.access {
                         // Evaluated once after a change, on the first output asked for.
-                        Access::Output(get) => get.of(self.outputs.get(model, &get)),
+                        Access::Output(get) => get.of(self.outputs.get(model, &get, &vrs[k..])),
                         Access::Calculated(get, i) | Access::Local(get, i) => get(model, i),
                         _ => unreachable!(),
                     };

@@ -201,6 +201,12 @@ pub fn complete_paper(
     let sc = sc.unwrap_or_else(|| psi.sin_cos());
     let radius = x.root_offset + x.length;
     let gust = load.v_inf * sc.0;
+    // The inflow ratio is uniform over the span (one division for the five probes).
+    let inflow = if x.omega > 0.0 {
+        load.inflow / (x.omega * radius)
+    } else {
+        0.0
+    };
     for (k, f) in PROBES.iter().enumerate() {
         let r = x.root_offset + f * x.length;
         let ut = x.omega * r + gust;
@@ -209,11 +215,7 @@ pub fn complete_paper(
         } else {
             load.pitch
         };
-        o.inflow[k] = if x.omega > 0.0 {
-            load.inflow / (x.omega * radius)
-        } else {
-            0.0
-        };
+        o.inflow[k] = inflow;
     }
     o.flap_angle = o.tip_w / x.length;
     o.lag_angle = o.tip_v / x.length;

@@ -781,9 +781,10 @@ impl Model {
 
     /// Blade 1's own outputs at the current time into `o`: the fields of the C API's
     /// `rb_outputs` (tip and root values, lift, pitch and their lag parts), bit for bit those
-    /// of [`Model::outputs_into`]; on the hover path the other fields are left as they are
-    /// (ours, issue 14: the probe, frame-load and rotor outputs are evaluated only for a host
-    /// that reads them; forward flight evaluates blade 1's outputs whole).
+    /// of [`Model::outputs_into`]. The other fields are not the model's values: on the hover
+    /// map's path they are left as they are, on the others written in passing (ours, issue
+    /// 14: the probe, frame-load and rotor outputs are evaluated only for a host that reads
+    /// them; forward flight evaluates blade 1's outputs whole).
     pub fn own_outputs_into(&self, o: &mut crate::response::Outputs) {
         match &self.blades[0] {
             Dynamics::Paper(r) => r.own_outputs_into(self.time, o),

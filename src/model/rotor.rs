@@ -103,12 +103,14 @@ impl Model {
     }
 
     /// Blade `k`'s order-0 outputs at the current time (its hub loads its own), into `o`
-    /// (every field).
+    /// (every field but the pitch and the error estimate, which are the rotor's).
     pub(super) fn blade_outputs_into(&self, k: usize, o: &mut crate::response::Outputs) {
         let t = self.time;
         match &self.blades[k] {
             Dynamics::Paper(r) => {
-                r.output_derivatives_into(t, 0, o);
+                // The response's own fields; the completion writes the others (the pitch and
+                // the error estimate are the rotor's, `rotor_outputs_into`).
+                r.own_outputs_into(t, o);
                 let a = r.azimuth_carrier();
                 let sc = (a.t == t).then_some((a.sin, a.cos));
                 dynamics::complete_paper(o, &self.extras_of(k), r.load_inputs(), t, sc);
@@ -138,17 +140,19 @@ impl Model {
         let n = self.blades.len();
         let mut sc = [(0.0, 0.0); crate::response::MAX_BLADES];
         sc[0] = self.azimuth_sc(0, o);
-        let mut b = crate::response::Outputs::default();
-        for (k, sck) in sc.iter_mut().enumerate().take(n).skip(1) {
-            self.blade_outputs_into(k, &mut b);
-            r.blade[k] = BladeOutputs::of(&b);
-            for j in 0..3 {
-                o.hub_force[j] += b.hub_force[j];
-                o.hub_moment[j] += b.hub_moment[j];
+        if n > 1 {
+            let mut b = crate::response::Outputs::default();
+            for (k, sck) in sc.iter_mut().enumerate().take(n).skip(1) {
+                self.blade_outputs_into(k, &mut b);
+                r.blade[k] = BladeOutputs::of(&b);
+                for j in 0..3 {
+                    o.hub_force[j] += b.hub_force[j];
+                    o.hub_moment[j] += b.hub_moment[j];
+                }
+                torque -= b.root_moment[2] + r0 * b.root_force[1];
+                thrust += b.root_shear;
+                *sck = self.azimuth_sc(k, &b);
             }
-            torque -= b.root_moment[2] + r0 * b.root_force[1];
-            thrust += b.root_shear;
-            *sck = self.azimuth_sc(k, &b);
         }
         r.blade[n..].fill(BladeOutputs::default());
         o.error_estimate = self.error_estimate();

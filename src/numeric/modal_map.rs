@@ -48,6 +48,20 @@ pub fn eval(
     free: &[bool; 8],
     lag: Option<Lag>,
 ) -> ([f64; 8], [f64; 4]) {
+    eval_body(z, q, v, (z_rows, rows), free, lag)
+}
+
+/// The body of [`eval`], compiled into each of its versions (and, called directly, for the
+/// baseline: the tests compare the two).
+#[inline(always)]
+fn eval_body(
+    z: &[f64; 5],
+    q: &[f64],
+    v: &[f64],
+    (z_rows, rows): (&[[f64; 8]; 5], &[Rows<8>]),
+    free: &[bool; 8],
+    lag: Option<Lag>,
+) -> ([f64; 8], [f64; 4]) {
     let mut y = harmonics(z, z_rows);
     let mut modal = [0.0; 8];
     let mut y_lag = [0.0; 4];
@@ -84,7 +98,8 @@ pub fn eval(
 mod tests {
     use super::*;
 
-    /// Against the scalar loops over the harmonic rows and the modes per output, bit for bit,
+    /// The dispatched kernel and its body compiled for the baseline against the scalar loops
+    /// over the harmonic rows and the modes per output, bit for bit,
     /// with rows that have zero entries (as the output map's do), for 0 … 12 modes, with and
     /// without the lag part.
     #[test]
@@ -117,6 +132,16 @@ mod tests {
             for with_lag in [false, true] {
                 let lag = with_lag.then_some((&lag_z, &lag_rows[..]));
                 let (y, y_lag) = eval(&z, &q, &v, (&z_rows, &rows), &free, lag);
+                // The same body compiled for the baseline (the default version).
+                let base = eval_body(&z, &q, &v, (&z_rows, &rows), &free, lag);
+                let bits = |(a, b): ([f64; 8], [f64; 4])| -> Vec<u64> {
+                    a.iter().chain(&b).map(|x| x.to_bits()).collect()
+                };
+                assert_eq!(
+                    bits((y, y_lag)),
+                    bits(base),
+                    "{n} modes: dispatched and baseline"
+                );
                 for o in 0..8 {
                     let mut s = 0.0;
                     for j in 0..5 {

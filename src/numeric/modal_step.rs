@@ -18,8 +18,8 @@
 
 use multiversion::multiversion;
 
-/// The state and the coefficients are padded to a multiple of this many modes (the AVX2
-/// vector width in f64), so that the vector loop covers every mode.
+/// The state is padded to a multiple of this many modes (the AVX2 vector width in f64), so
+/// that the vector loop covers every mode (the coefficients have [`MAX_MODES`] entries).
 pub const LANES: usize = 4;
 
 /// Most modes a [`Coefficients`] holds.
@@ -77,12 +77,14 @@ impl State {
     /// (qᵢ, q̇ᵢ).
     #[inline]
     pub fn get(&self, i: usize) -> (f64, f64) {
+        debug_assert!(i < self.n, "mode {i} of {}", self.n);
         (self.q[i], self.v[i])
     }
 
-    /// Set (qᵢ, q̇ᵢ).
+    /// Set (qᵢ, q̇ᵢ) (i below the number of modes: the padding stays zero).
     #[inline]
     pub fn set(&mut self, i: usize, (q, v): (f64, f64)) {
+        assert!(i < self.n, "mode {i} of {}", self.n);
         self.q[i] = q;
         self.v[i] = v;
     }
@@ -128,6 +130,19 @@ fn step_modes(
     z3: f64,
     z4: f64,
 ) {
+    step_body(q, v, p, [z1, z2, z3, z4]);
+}
+
+/// The body of [`step_modes`], compiled into each of its versions (and, called directly, for
+/// the baseline: the tests compare the two).
+#[inline(always)]
+fn step_body(q: &mut [f64], v: &mut [f64], p: &[[f64; MAX_MODES]; 14], z: [f64; 4]) {
+    let [z1, z2, z3, z4] = z;
+    debug_assert!(
+        q.len() == v.len() && q.len() <= MAX_MODES,
+        "{} modes",
+        q.len()
+    );
     let n = q.len().min(v.len()).min(MAX_MODES);
     let (q, v) = (&mut q[..n], &mut v[..n]);
     for i in 0..n {
@@ -154,8 +169,8 @@ fn step_modes(
 mod tests {
     use super::*;
 
-    /// The blocked, dispatched kernel against the scalar expression written out per mode,
-    /// bit for bit, for every count of modes from 0 to 13 (full and partial blocks), over
+    /// The dispatched kernel (AVX2 where the CPU has it) and its body compiled for the
+    /// baseline against the scalar expression written out per mode, bit for bit, for every count of modes from 0 to 13 (full and partial blocks), over
     /// 50 steps with coefficients and harmonics of mixed sign and magnitude.
     #[test]
     fn equals_the_scalar_expression_bit_for_bit() {
@@ -179,9 +194,17 @@ mod tests {
             for (i, s) in y.iter().enumerate() {
                 x.set(i, (s[0], s[1]));
             }
+            let mut base = x.clone();
             for _ in 0..50 {
                 let z = [rand(), rand(), rand(), rand()];
                 step(&mut x, &p, z);
+                // The same body compiled for the baseline (SSE2), as the default version
+                // that runs where the CPU has no AVX2.
+                step_body(&mut base.q, &mut base.v, &p.p, z);
+                let bits = |s: &State| -> Vec<u64> {
+                    s.q.iter().chain(&s.v).map(|a| a.to_bits()).collect()
+                };
+                assert_eq!(bits(&x), bits(&base), "{n} modes: dispatched and baseline");
                 for (s, c) in y.iter_mut().zip(&coeff) {
                     let (q, v) = (s[0], s[1]);
                     for r in 0..2 {

@@ -345,7 +345,7 @@ fn forced_block(w: f64, zeta: f64, omega: f64, h: f64, j: usize, n: usize) -> SM
 pub struct Response {
     omega: f64,
     r0: f64,
-    /// The model has a lag field: the lag outputs are served by the general path.
+    /// The model has a lag field (the lag outputs are evaluated beside the others).
     lag: bool,
     damping: f64,
     /// Natural circular frequencies ωᵢ.
@@ -1102,8 +1102,9 @@ impl Response {
     }
 
     /// The response's own order-0 outputs at time `t` into `o`: the tip and root values, the
-    /// lift and their lag parts (the fields of the C API's `rb_outputs` less the pitch), the
-    /// other fields of `o` left as they are. Ours (issue 14): a host that reads only these
+    /// lift and their lag parts (the fields of the C API's `rb_outputs` less the pitch). On
+    /// the output map's path the other fields of `o` are left as they are; with aerodynamic
+    /// damping or moving inputs (the general path) they are written too, as zero. Ours (issue 14): a host that reads only these
     /// is not charged for the probe, frame and rotor outputs the model completes them with.
     /// The same values, bit for bit, as [`Response::output_derivatives_into`] at order 0.
     pub fn own_outputs_into(&self, t: f64, o: &mut Outputs) {

@@ -381,3 +381,46 @@ fn own_outputs_are_exactly_the_own_variables() {
         assert_eq!(marked, 13, "the fields of rb_outputs");
     }
 }
+
+/// One fmi2GetReal evaluates the outputs at most once, whatever it mixes (blade 1's own first,
+/// then others); a call of own outputs alone evaluates those alone, and a later read of
+/// another output evaluates them all.
+#[test]
+fn one_call_evaluates_once() {
+    let mut inst = running();
+    let t = inst.model().unwrap().time();
+    let own: Vec<u32> = outputs()
+        .iter()
+        .filter(|(_, g)| g.is_own())
+        .map(|(v, _)| *v)
+        .collect();
+    let all: Vec<u32> = outputs().iter().map(|(v, _)| *v).collect();
+    assert!(
+        variables::by_vr(all[0]).is_some_and(|v| v.name == "tip.w"),
+        "own first"
+    );
+    let fills = |i: &Instance| i.outputs.fills;
+    assert_eq!(inst.do_step(t, 1e-3), Status::Ok);
+    let before = fills(&inst);
+    let mut values = vec![0.0; all.len()];
+    assert_eq!(inst.get_real(&all, &mut values), Status::Ok);
+    assert_eq!(fills(&inst) - before, 1, "one call of every output");
+    assert_eq!(inst.outputs.fresh(), Fresh::All);
+    // Own ones alone, then a frame load.
+    assert_eq!(inst.do_step(t + 1e-3, 1e-3), Status::Ok);
+    let before = fills(&inst);
+    assert_eq!(inst.get_real(&own, &mut values[..own.len()]), Status::Ok);
+    assert_eq!(inst.outputs.fresh(), Fresh::Own);
+    assert_eq!(inst.get_real(&own, &mut values[..own.len()]), Status::Ok);
+    assert_eq!(
+        fills(&inst) - before,
+        1,
+        "own outputs served from the cache"
+    );
+    assert_eq!(
+        inst.get_real(&[vr("hub.force[3]")], &mut values[..1]),
+        Status::Ok
+    );
+    assert_eq!(inst.outputs.fresh(), Fresh::All);
+    assert_eq!(fills(&inst) - before, 2);
+}
