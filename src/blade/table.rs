@@ -334,6 +334,24 @@ impl BladeTable {
         )
     }
 
+    /// A uniform coupled blade for the crate's tests: flap, lag and torsion with the centre
+    /// of mass 1 cm off the elastic axis (lag/flap stiffness ratio 10).
+    #[cfg(test)]
+    pub(crate) fn coupled_test_blade() -> Self {
+        let sec = BeamSection {
+            mass: 2.5,
+            flap_inertia: 0.002,
+            lag_inertia: 0.008,
+            flap_stiffness: 2200.0,
+            lag_stiffness: 22000.0,
+            torsion_stiffness: 5000.0,
+            axial_stiffness: 1e8,
+            cg_offset: 0.01,
+            ..BeamSection::default()
+        };
+        Self::uniform(sec, true, true, true).expect("a valid section")
+    }
+
     /// A uniform blade: `section` at the root and at the tip (the flags as in [`Self::new`]).
     pub fn uniform(
         section: BeamSection,

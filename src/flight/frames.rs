@@ -136,10 +136,7 @@ mod tests {
         }
         let mut seed = 0x243f_6a88_85a3_08d3u64;
         for _ in 0..200_000 {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            let u = (seed >> 11) as f64 / (1u64 << 53) as f64;
+            let u = crate::numeric::lanczos::next_random(&mut seed) + 0.5;
             cases.push(10f64.powf(9.0 * u));
         }
         for p in cases {

@@ -340,25 +340,22 @@ impl Table {
     }
 
     fn output(&mut self, name: &str, unit: &'static str, desc: &str, get: fn(&Outputs) -> f64) {
-        self.push(
-            name,
-            Causality::Output,
-            Variability::Continuous,
-            unit,
-            desc,
-            Access::Output(OutputGet::Field(get)),
-        );
+        self.output_row(name, unit, desc, OutputGet::Field(get));
     }
 
     /// An output among blade 1's own ([`OutputGet::Own`]).
     fn own_output(&mut self, name: &str, unit: &'static str, desc: &str, get: fn(&Outputs) -> f64) {
+        self.output_row(name, unit, desc, OutputGet::Own(get));
+    }
+
+    fn output_row(&mut self, name: &str, unit: &'static str, desc: &str, get: OutputGet) {
         self.push(
             name,
             Causality::Output,
             Variability::Continuous,
             unit,
             desc,
-            Access::Output(OutputGet::Own(get)),
+            Access::Output(get),
         );
     }
 
@@ -371,14 +368,7 @@ impl Table {
         get: fn(&Outputs, usize) -> f64,
         index: usize,
     ) {
-        self.push(
-            name,
-            Causality::Output,
-            Variability::Continuous,
-            unit,
-            desc,
-            Access::Output(OutputGet::Indexed(get, index)),
-        );
+        self.output_row(name, unit, desc, OutputGet::Indexed(get, index));
     }
 
     fn calculated(

@@ -105,12 +105,7 @@ mod tests {
     #[test]
     fn equals_the_scalar_sums_bit_for_bit() {
         let mut seed = 0x9e37_79b9_7f4a_7c15u64;
-        let mut rand = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
+        let mut rand = move || 2.0 * crate::numeric::lanczos::next_random(&mut seed);
         for n in 0..13 {
             let mut row = |w: usize| -> Vec<f64> {
                 (0..w)

@@ -175,12 +175,7 @@ mod tests {
     #[test]
     fn equals_the_scalar_expression_bit_for_bit() {
         let mut seed = 0x2545_f491_4f6c_dd1du64;
-        let mut rand = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
+        let mut rand = move || 2.0 * crate::numeric::lanczos::next_random(&mut seed);
         for n in (0..14).chain([MAX_MODES - 1, MAX_MODES]) {
             let coeff: Vec<[f64; 14]> = (0..n)
                 .map(|_| std::array::from_fn(|k| rand() * 10f64.powi(k as i32 % 5 - 2)))

@@ -301,29 +301,12 @@ fn own_outputs_are_exactly_the_own_variables() {
         inflow: nan5,
         error_estimate: nan,
     };
-    let lag_blade = {
-        use crate::blade::{BeamSection, BladeTable, Station};
-        let sec = BeamSection {
-            mass: 2.5,
-            flap_inertia: 0.002,
-            lag_inertia: 0.008,
-            flap_stiffness: 2200.0,
-            lag_stiffness: 22000.0,
-            torsion_stiffness: 5000.0,
-            axial_stiffness: 1e8,
-            cg_offset: 0.01,
-            ..BeamSection::default()
-        };
-        let st = |s| Station {
-            span_fraction: s,
-            section: sec,
-        };
-        let table = BladeTable::new(vec![st(0.0), st(1.0)], true, true, true).unwrap();
-        Parameters {
-            blade_table: Some(std::sync::Arc::new(table)),
-            pitch_base: 0.3,
-            ..Parameters::default()
-        }
+    let lag_blade = Parameters {
+        blade_table: Some(std::sync::Arc::new(
+            crate::blade::BladeTable::coupled_test_blade(),
+        )),
+        pitch_base: 0.3,
+        ..Parameters::default()
     };
     let damped = Parameters {
         aero_damping: true,
