@@ -1028,13 +1028,19 @@ impl Response {
     /// the model's output cache in place, no 312-byte struct moved per evaluation).
     pub fn output_derivatives_into(&self, t: f64, order: usize, o: &mut Outputs) {
         let order = order.min(MAX_ORDER);
-        // The folded map holds the inputs: with rates the residual's velocity and
-        // acceleration carry the load's own rates, which only the sums include.
-        if order == 0 && self.aero.is_none() && !self.interpolated() {
-            self.output_values_into(t, o)
+        if order == 0 && self.uses_map() {
+            *o = Outputs::default();
+            self.own_values_into(t, o)
         } else {
             *o = self.output_sums(t, order)
         }
+    }
+
+    /// Whether the order-0 outputs go through the folded [`OutputMap`]: it holds the inputs
+    /// (with rates the residual's velocity and acceleration carry the load's own rates, which
+    /// only the sums include) and has no aerodynamic damping.
+    fn uses_map(&self) -> bool {
+        self.aero.is_none() && !self.interpolated()
     }
 
     /// The general path of [`Response::output_derivatives`]: the sums over modes and residual
@@ -1104,21 +1110,16 @@ impl Response {
     /// The response's own order-0 outputs at time `t` into `o`: the tip and root values, the
     /// lift and their lag parts (the fields of the C API's `rb_outputs` less the pitch). On
     /// the output map's path the other fields of `o` are left as they are; with aerodynamic
-    /// damping or moving inputs (the general path) they are written too, as zero. Ours (issue 14): a host that reads only these
-    /// is not charged for the probe, frame and rotor outputs the model completes them with.
-    /// The same values, bit for bit, as [`Response::output_derivatives_into`] at order 0.
+    /// damping or moving inputs (the general path) they are written too, as zero. Ours
+    /// (issue 14): a host that reads only these is not charged for the probe, frame and rotor
+    /// outputs the model completes them with. The same values, bit for bit, as
+    /// [`Response::output_derivatives_into`] at order 0.
     pub fn own_outputs_into(&self, t: f64, o: &mut Outputs) {
-        if self.aero.is_none() && !self.interpolated() {
+        if self.uses_map() {
             self.own_values_into(t, o)
         } else {
             *o = self.output_sums(t, 0)
         }
-    }
-
-    /// The order-0 outputs without aerodynamic damping through the [`OutputMap`] (every field).
-    fn output_values_into(&self, t: f64, o: &mut Outputs) {
-        *o = Outputs::default();
-        self.own_values_into(t, o);
     }
 
     /// The own fields of [`Response::own_outputs_into`] through the [`OutputMap`] (no
@@ -1206,7 +1207,7 @@ mod tests {
             held.set_input_rates(Inputs::ZERO).unwrap();
             let r = held.paper_response().expect("the paper response");
             let mut a = super::Outputs::default();
-            r.output_values_into(t, &mut a);
+            r.own_values_into(t, &mut a);
             let b = r.output_sums(t, 0);
             let pairs = [
                 (a.tip_w, b.tip_w, 0.1),
