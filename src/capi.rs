@@ -156,6 +156,29 @@ fn guarded(f: impl FnOnce() -> RbStatus) -> RbStatus {
     })
 }
 
+/// A new object for the caller through `out`: `make` runs under [`guarded`] with `*out`
+/// NULL until it succeeds, then `*out` holds its result in a box (the caller frees it with
+/// the object's `_free`).
+///
+/// SAFETY: `out` is NULL or a writable pointer.
+unsafe fn new_object<T>(out: *mut *mut T, make: impl FnOnce() -> Result<T, RbStatus>) -> RbStatus {
+    guarded(|| {
+        if out.is_null() {
+            return fail(RbStatus::InvalidArgument, "out is NULL");
+        }
+        // SAFETY: checked non-null; the caller's writable pointer.
+        unsafe { *out = std::ptr::null_mut() };
+        match make() {
+            Ok(v) => {
+                // SAFETY: as above.
+                unsafe { *out = Box::into_raw(Box::new(v)) };
+                RbStatus::Ok
+            }
+            Err(s) => s,
+        }
+    })
+}
+
 /// SAFETY: `p` is NULL or a NUL-terminated string.
 unsafe fn text<'a>(p: *const c_char, what: &str) -> Result<&'a str, RbStatus> {
     if p.is_null() {
@@ -542,26 +565,13 @@ pub unsafe extern "C" fn rb_modal_analysis(
     n_modes: usize,
     out: *mut *mut RbModes,
 ) -> RbStatus {
-    guarded(|| {
-        if out.is_null() {
-            return fail(RbStatus::InvalidArgument, "out is NULL");
-        }
-        // SAFETY: checked non-null; the caller's writable pointer.
-        unsafe { *out = std::ptr::null_mut() };
-        // SAFETY: the caller's contract.
-        let cfg = match unsafe { config(cfg) } {
-            Ok(c) => c,
-            Err(s) => return s,
-        };
-        match modal_analysis(&cfg.params, omega, pitch, n_modes) {
-            Ok(m) => {
-                // SAFETY: as above.
-                unsafe { *out = Box::into_raw(Box::new(m)) };
-                RbStatus::Ok
-            }
-            Err(s) => s,
-        }
-    })
+    // SAFETY: the caller's contract.
+    unsafe {
+        new_object(out, || {
+            let cfg = config(cfg)?;
+            modal_analysis(&cfg.params, omega, pitch, n_modes)
+        })
+    }
 }
 
 /// Number of modes held (0 if `m` is NULL).

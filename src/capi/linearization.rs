@@ -39,49 +39,31 @@ pub unsafe extern "C" fn rb_instance_new_at(
     n: usize,
     out: *mut *mut RbInstance,
 ) -> RbStatus {
-    guarded(|| {
-        if out.is_null() {
-            return fail(RbStatus::InvalidArgument, "out is NULL");
-        }
-        // SAFETY: checked non-null; the caller's out parameter.
-        unsafe { *out = std::ptr::null_mut() };
-        // SAFETY: the caller's contract.
-        let cfg = match unsafe { config(cfg) } {
-            Ok(c) => c,
-            Err(s) => return s,
-        };
-        if n > 0 && (names.is_null() || values.is_null()) {
-            return fail(RbStatus::InvalidArgument, "names or values is NULL");
-        }
-        let mut inputs = Inputs::default();
-        for i in 0..n {
-            // SAFETY: the caller's arrays of n.
-            let (p, v) = unsafe { (*names.add(i), *values.add(i)) };
-            // SAFETY: the caller's NUL-terminated string.
-            let name = match unsafe { text(p, &format!("names[{i}]")) } {
-                Ok(t) => t,
-                Err(s) => return s,
-            };
-            let Some(k) = Input::by_name(name) else {
-                return fail(RbStatus::InvalidArgument, format!("{name} is not an input"));
-            };
-            if !v.is_finite() {
-                return fail(
-                    RbStatus::InvalidArgument,
-                    format!("{name} = {v} is not finite"),
-                );
+    // SAFETY: the caller's contract.
+    unsafe {
+        new_object(out, || {
+            let cfg = config(cfg)?;
+            if n > 0 && (names.is_null() || values.is_null()) {
+                return Err(fail(RbStatus::InvalidArgument, "names or values is NULL"));
             }
-            inputs[k] = v;
-        }
-        match RbInstance::at(cfg.params.clone(), inputs, start_time) {
-            Ok(inst) => {
-                // SAFETY: as above.
-                unsafe { *out = Box::into_raw(Box::new(inst)) };
-                RbStatus::Ok
+            let mut inputs = Inputs::default();
+            for i in 0..n {
+                // The caller's arrays of n.
+                let (p, v) = (*names.add(i), *values.add(i));
+                let name = text(p, &format!("names[{i}]"))?;
+                let Some(k) = Input::by_name(name) else {
+                    let e = format!("{name} is not an input");
+                    return Err(fail(RbStatus::InvalidArgument, e));
+                };
+                if !v.is_finite() {
+                    let e = format!("{name} = {v} is not finite");
+                    return Err(fail(RbStatus::InvalidArgument, e));
+                }
+                inputs[k] = v;
             }
-            Err(s) => s,
-        }
-    })
+            RbInstance::at(cfg.params.clone(), inputs, start_time)
+        })
+    }
 }
 
 /// The instance's linear model in multiblade coordinates at its current state
@@ -97,32 +79,23 @@ pub unsafe extern "C" fn rb_instance_linearize(
     samples: u32,
     out: *mut *mut RbLinearization,
 ) -> RbStatus {
-    guarded(|| {
-        if out.is_null() {
-            return fail(RbStatus::InvalidArgument, "out is NULL");
-        }
-        // SAFETY: checked non-null.
-        unsafe { *out = std::ptr::null_mut() };
-        // SAFETY: the caller's contract.
-        let inst = match unsafe { instance_ref(inst) } {
-            Ok(i) => i,
-            Err(s) => return s,
-        };
-        match inst.model().linearize(samples as usize) {
-            Ok(lin) => {
-                let c = |v: &[String]| -> Vec<CString> {
-                    v.iter()
-                        .map(|s| CString::new(s.as_str()).unwrap_or_default())
-                        .collect()
-                };
-                let names = [c(&lin.states), c(&lin.inputs), c(&lin.outputs)];
-                // SAFETY: checked non-null.
-                unsafe { *out = Box::into_raw(Box::new(RbLinearization { lin, names })) };
-                RbStatus::Ok
-            }
-            Err(e) => fail(RbStatus::ModelError, e.0),
-        }
-    })
+    // SAFETY: the caller's contract.
+    unsafe {
+        new_object(out, || {
+            let inst = instance_ref(inst)?;
+            let lin = inst
+                .model()
+                .linearize(samples as usize)
+                .map_err(|e| fail(RbStatus::ModelError, e.0))?;
+            let c = |v: &[String]| -> Vec<CString> {
+                v.iter()
+                    .map(|s| CString::new(s.as_str()).unwrap_or_default())
+                    .collect()
+            };
+            let names = [c(&lin.states), c(&lin.inputs), c(&lin.outputs)];
+            Ok(RbLinearization { lin, names })
+        })
+    }
 }
 
 /// The numbers of states, inputs and outputs, into the non-NULL pointers.
