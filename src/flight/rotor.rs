@@ -66,10 +66,6 @@ pub(crate) fn loading(
     omega: f64,
     radius: f64,
 ) -> [f64; 3] {
-    let q = thrust_unit(rho, omega, radius);
-    if q == 0.0 {
-        return [0.0; 3];
-    }
     let mut c = [0.0; 3];
     for (i, &p) in ints.iter().zip(psi) {
         let (s, co) = p.sin_cos();
@@ -77,7 +73,18 @@ pub(crate) fn loading(
         c[1] += s * i.lift_moment;
         c[2] += co * i.lift_moment;
     }
-    [c[0] / q, c[1] / (q * radius), c[2] / (q * radius)]
+    coefficients(c, rho, omega, radius)
+}
+
+/// (C_T, C_s, C_c) of the rotor's summed lift Σ∫F dr and lift moments Σ sin ψ ∫rF dr,
+/// Σ cos ψ ∫rF dr (zero without rotation): the normalisation of [`loading`], shared with the
+/// trim's revolution means.
+pub(crate) fn coefficients(sums: [f64; 3], rho: f64, omega: f64, radius: f64) -> [f64; 3] {
+    let q = thrust_unit(rho, omega, radius);
+    if q == 0.0 {
+        return [0.0; 3];
+    }
+    [sums[0] / q, sums[1] / (q * radius), sums[2] / (q * radius)]
 }
 
 impl DynamicInflow {

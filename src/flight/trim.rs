@@ -31,7 +31,7 @@
 use super::FlightResponse;
 use super::inflow::glauert;
 use super::pitt_peters::rate;
-use super::rotor::{condition, thrust_unit, with_inflow};
+use super::rotor::{coefficients, condition, thrust_unit, with_inflow};
 use crate::model::{Input, Inputs};
 use crate::numeric::lawson::Lawson4;
 use crate::numeric::newton::{self, Failure, norm as max_abs};
@@ -276,15 +276,8 @@ pub fn solve<M: Fn(&FlightResponse, f64) -> Sample>(
         r.push(nb_f * m.pitch / m_ref);
         if p.pitt_peters {
             let nu = [z[n_y + 3], z[n_y + 4], z[n_y + 5]];
-            let c = if q > 0.0 {
-                [
-                    nb_f * m.lift / q,
-                    nb_f * m.lift_sin / (q * radius),
-                    nb_f * m.lift_cos / (q * radius),
-                ]
-            } else {
-                [0.0; 3]
-            };
+            let sums = [nb_f * m.lift, nb_f * m.lift_sin, nb_f * m.lift_cos];
+            let c = coefficients(sums, setup.strip.rho, omega, radius);
             let d = rate(nu, c, condition(&inputs, omega_r));
             r.extend(d.map(|v| v / ct_ref));
         }
@@ -360,8 +353,9 @@ fn refine_steps<M: Fn(&FlightResponse, f64) -> Sample>(
     inputs: Inputs,
     tolerance: f64,
 ) -> Result<(), ResponseError> {
+    // Each pass's fine revolution is the next pass's coarse one.
+    let (mut coarse, _) = rev.run(y0, inputs, None)?;
     loop {
-        let (coarse, _) = rev.run(y0, inputs, None)?;
         rev.steps *= 2;
         let fine = rev.run(y0, inputs, None);
         rev.steps /= 2;
@@ -382,6 +376,7 @@ fn refine_steps<M: Fn(&FlightResponse, f64) -> Sample>(
             )));
         }
         rev.steps *= 2;
+        coarse = fine;
     }
 }
 
