@@ -167,15 +167,17 @@ pub fn solve_from<E>(
                 .map(|(a, d)| a - lambda * d)
                 .collect();
             let rn = f(&next).map_err(Failure::Evaluation)?;
-            if norm(&rn) < (1.0 - ARMIJO * lambda) * size {
-                accepted = Some((next, rn));
+            // A NaN norm fails the test: no decrease.
+            let rn_size = norm(&rn);
+            if rn_size < (1.0 - ARMIJO * lambda) * size {
+                accepted = Some((next, rn, rn_size));
                 break;
             }
             lambda *= 0.5;
         }
         match accepted {
-            Some((next, rn)) => {
-                if norm(&rn).is_nan() || norm(&rn) > opts.refresh * size {
+            Some((next, rn, rn_size)) => {
+                if rn_size > opts.refresh * size {
                     lu = None;
                 }
                 z = next;
@@ -187,12 +189,7 @@ pub fn solve_from<E>(
             None => lu = None,
         }
     }
-    Err(Failure::NotConverged(Box::new(at(
-        &z,
-        &r,
-        opts.max_iterations,
-        jacobians,
-    ))))
+    unreachable!("the last iteration returns")
 }
 
 #[cfg(test)]
