@@ -266,6 +266,14 @@ fn linearization_through_the_c_api() {
         );
         assert!(last_error().contains("hub.speed is not an input"));
         assert!(inst.is_null());
+        // A value out of its range (here not finite) is the caller's error, named.
+        let nan = [f64::NAN, 0.0];
+        assert_eq!(
+            rb_instance_new_at(cfg, 0.0, ptrs.as_ptr(), nan.as_ptr(), 2, &mut inst),
+            RbStatus::InvalidArgument
+        );
+        assert!(last_error().contains(" = NaN"), "{}", last_error());
+        assert!(inst.is_null());
         assert_eq!(
             rb_instance_new_at(cfg, 0.0, std::ptr::null(), values.as_ptr(), 1, &mut inst),
             RbStatus::InvalidArgument

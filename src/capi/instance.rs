@@ -233,6 +233,12 @@ pub unsafe extern "C" fn rb_instance_outputs(
     })
 }
 
+/// The input of FMI name `name`, or an error naming it.
+pub(super) fn input_named(name: &str) -> Result<Input, RbStatus> {
+    Input::by_name(name)
+        .ok_or_else(|| fail(RbStatus::InvalidArgument, format!("{name} is not an input")))
+}
+
 /// Set one input by its FMI name (docs/INTERFACE.md: `rotor.cyclic_sin`, `hub.velocity[1]`,
 /// …), the others kept; the forward-flight inputs need a model that runs forward flight
 /// (`aero.model = 3`, or any forward-flight parameter). On error the previous value stays.
@@ -256,17 +262,13 @@ pub unsafe extern "C" fn rb_instance_set_input(
             Ok(n) => n,
             Err(s) => return s,
         };
-        let Some(k) = Input::by_name(name) else {
-            return fail(RbStatus::InvalidArgument, format!("{name} is not an input"));
+        let k = match input_named(name) {
+            Ok(k) => k,
+            Err(s) => return s,
         };
-        if !value.is_finite() {
-            return fail(
-                RbStatus::InvalidArgument,
-                format!("{name} = {value} is not finite"),
-            );
-        }
         let mut inputs = *inst.model.inputs();
         inputs[k] = value;
+        // The model checks the value (finite, within the input's range).
         match inst.model.set_inputs(inputs) {
             Ok(()) => RbStatus::Ok,
             Err(e) => fail(RbStatus::InvalidArgument, e.0),

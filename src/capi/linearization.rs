@@ -3,7 +3,7 @@
 //! trim is solved at) and its linearization in multiblade coordinates
 //! ([`crate::model::linearize`]).
 
-use super::instance::instance_ref;
+use super::instance::{input_named, instance_ref};
 use super::*;
 use crate::model::linearize::Linearization;
 
@@ -51,16 +51,12 @@ pub unsafe extern "C" fn rb_instance_new_at(
                 // The caller's arrays of n.
                 let (p, v) = (*names.add(i), *values.add(i));
                 let name = text(p, &format!("names[{i}]"))?;
-                let Some(k) = Input::by_name(name) else {
-                    let e = format!("{name} is not an input");
-                    return Err(fail(RbStatus::InvalidArgument, e));
-                };
-                if !v.is_finite() {
-                    let e = format!("{name} = {v} is not finite");
-                    return Err(fail(RbStatus::InvalidArgument, e));
-                }
-                inputs[k] = v;
+                inputs[input_named(name)?] = v;
             }
+            // Finite and within range, as rb_instance_set_input has them (the input named).
+            inputs
+                .check()
+                .map_err(|e| fail(RbStatus::InvalidArgument, e))?;
             RbInstance::at(cfg.params.clone(), inputs, start_time)
         })
     }
