@@ -36,6 +36,15 @@ pub fn with_inflow(mut inputs: Inputs, nu: [f64; 3]) -> Inputs {
     inputs
 }
 
+/// `inputs` with the trim's controls (θ₀, θ_1c, θ_1s) added to the collective and the two
+/// cyclics (the host's inputs perturb about the trim).
+pub fn with_controls(mut inputs: Inputs, controls: [f64; 3]) -> Inputs {
+    inputs[Input::Collective] += controls[0];
+    inputs[Input::CyclicCos] += controls[1];
+    inputs[Input::CyclicSin] += controls[2];
+    inputs
+}
+
 /// The flight condition of the inflow equations at `inputs` (μ and the climb ratio over ΩR;
 /// the hub velocity in the hub frame, z down, so the climb is −V_z).
 pub fn condition(inputs: &Inputs, omega_r: f64) -> Condition {

@@ -31,7 +31,7 @@
 use super::FlightResponse;
 use super::inflow::glauert;
 use super::pitt_peters::rate;
-use super::rotor::{coefficients, condition, thrust_unit, with_inflow};
+use super::rotor::{coefficients, condition, thrust_unit, with_controls, with_inflow};
 use crate::model::{Input, Inputs};
 use crate::numeric::lawson::Lawson4;
 use crate::numeric::newton::{self, Failure, norm as max_abs};
@@ -240,10 +240,7 @@ pub fn solve<M: Fn(&FlightResponse, f64) -> Sample>(
         nu0[0] = glauert(vh, (vx * vx + vy * vy).sqrt(), -vz) / omega_r;
     }
     let inputs_of = |z: &[f64]| {
-        let mut i = base;
-        i[Input::Collective] += z[n_y];
-        i[Input::CyclicCos] += z[n_y + 1];
-        i[Input::CyclicSin] += z[n_y + 2];
+        let mut i = with_controls(base, [z[n_y], z[n_y + 1], z[n_y + 2]]);
         if p.pitt_peters {
             i = with_inflow(i, [z[n_y + 3], z[n_y + 4], z[n_y + 5]]);
         }

@@ -344,14 +344,9 @@ impl Model {
     /// Set the inputs and rates on the response (the paper's load, or forward flight's
     /// inputs).
     fn apply_inputs(&mut self) {
-        let (mut inputs, mut rates) = (self.inputs, self.input_rates);
         // The trimmed controls are added to the pitch inputs (zero without trim).
-        for (i, c) in [Input::Collective, Input::CyclicCos, Input::CyclicSin]
-            .into_iter()
-            .zip(self.derived.trim)
-        {
-            inputs[i] += c;
-        }
+        let mut inputs = crate::flight::rotor::with_controls(self.inputs, self.derived.trim);
+        let mut rates = self.input_rates;
         if let Some(d) = &self.inflow {
             // The inflow is the rotor's state, held over a stage (not an input's rate).
             inputs = crate::flight::rotor::with_inflow(inputs, d.nu);
@@ -776,7 +771,9 @@ impl Model {
 
     /// The pitch applied, rad (`rotor.pitch`): base + collective + the trim's collective.
     fn applied_pitch(&self) -> f64 {
-        self.base_pitch() + self.inputs[Input::Collective] + self.derived.trim[0]
+        // The collective as the load has it (`apply_inputs`): the same bits as the pitch flown.
+        let flown = crate::flight::rotor::with_controls(self.inputs, self.derived.trim);
+        self.base_pitch() + flown[Input::Collective]
     }
 
     /// Blade 1's own outputs at the current time into `o`: the fields of the C API's

@@ -454,7 +454,7 @@ fn build() -> Vec<Variable> {
     t.own_output(
         "rotor.pitch",
         "rad",
-        "pitch applied (base + collective)",
+        "pitch applied at the root (base + collective, with the trim's collective under trim.mode)",
         |o| o.pitch,
     );
     paper::calculated(&mut t);
