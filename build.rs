@@ -40,15 +40,11 @@ const WRAPPED: [&str; 11] = [
     "gettid",
 ];
 
-/// FNV-1a, 64 bits, from `seed` (the same function as src/fmi/description.rs's `fnv1a`).
-fn fnv1a(bytes: &[u8], seed: u64) -> u64 {
-    let mut h = 0xcbf2_9ce4_8422_2325u64 ^ seed;
-    for &b in bytes {
-        h ^= u64::from(b);
-        h = h.wrapping_mul(0x0100_0000_01b3);
-    }
-    h
-}
+/// The crate's FNV-1a (standalone), for the GUID.
+#[allow(dead_code)]
+#[path = "src/numeric/fnv.rs"]
+mod fnv;
+use fnv::fnv1a;
 
 fn sources(dir: &Path, out: &mut Vec<PathBuf>) {
     let Ok(entries) = std::fs::read_dir(dir) else {

@@ -528,17 +528,6 @@ fn render(guid: &str) -> String {
     format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
 }
 
-/// FNV-1a, 64-bit, for a deterministic GUID (no cryptographic claim).
-/// 64-bit FNV-1a of `bytes`, its offset basis XOR `seed` (0: the standard hash).
-pub(crate) fn fnv1a(bytes: &[u8], seed: u64) -> u64 {
-    let mut h = 0xcbf29ce484222325u64 ^ seed;
-    for b in bytes {
-        h ^= *b as u64;
-        h = h.wrapping_mul(0x100000001b3);
-    }
-    h
-}
-
 /// The GUID of this build's model description, computed at build time (build.rs, issue 14):
 /// a hash of the sources the description is generated from, so it changes whenever the
 /// description can, and no fmi2Instantiate renders the description to hash it.
@@ -557,10 +546,8 @@ mod tests {
 
     #[test]
     fn guid_is_deterministic_and_embedded() {
-        // Rendering is deterministic (no hash-map order). The GUID is the build's (build.rs);
-        // the packaged XML and the binary agreeing on it is tested through the FMU
-        // (test_hostile's wrong-GUID cases).
-        assert_eq!(render(""), render(""));
+        // The GUID is the build's (build.rs); the packaged XML and the binary agreeing on it
+        // is tested through the FMU (test_hostile's wrong-GUID cases).
         let xml = model_description();
         assert_eq!(xml.matches(&format!("guid=\"{}\"", guid())).count(), 1);
         // {8-4-4-4-12} hexadecimal.

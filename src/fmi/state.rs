@@ -19,10 +19,10 @@
 //! deterministic) and restores time and modal state; a truncated, corrupted or foreign buffer
 //! is an error that says what is wrong.
 
-use super::description::fnv1a;
 use super::instance::State;
 use crate::model::variables::{Access, Causality, variables};
 use crate::model::{DynamicState, Inputs, Model, Parameters};
+use crate::numeric::fnv::fnv1a;
 use crate::response::Azimuth;
 
 const MAGIC: &[u8; 4] = b"RBFS";

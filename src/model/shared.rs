@@ -9,6 +9,7 @@
 //! exactly once, whichever model or thread that is — so with no model alive the cache is
 //! empty and holds no memory (nothing outlives an unload of the library).
 
+use crate::numeric::fnv::{fnv1a, fnv1a_extend};
 use crate::structure::fem::{FeModel, Modes, StructureError};
 use std::sync::{Arc, Mutex, Weak};
 
@@ -54,13 +55,10 @@ fn cache() -> std::sync::MutexGuard<'static, Vec<Entry>> {
 /// FNV-1a over the size and the diagonals of M and K (a summary: equality is checked in full).
 fn key(fe: &FeModel) -> u64 {
     let n = fe.n_dofs();
-    let mut h = crate::fmi::description::fnv1a(&(n as u64).to_le_bytes(), 0);
+    let mut h = fnv1a(&(n as u64).to_le_bytes(), 0);
     for i in 0..n {
         for v in [fe.mass[(i, i)], fe.stiffness[(i, i)]] {
-            for b in v.to_bits().to_le_bytes() {
-                h ^= u64::from(b);
-                h = h.wrapping_mul(0x0100_0000_01b3);
-            }
+            h = fnv1a_extend(h, &v.to_bits().to_le_bytes());
         }
     }
     h

@@ -9,6 +9,7 @@
 //! - [`inertia`]: Sylvester inertia counts of a pencil;
 //! - [`lanczos`]: shift-invert Lanczos; [`eigen`]: the lowest eigenpairs of a pencil;
 //! - [`static_solve`]: `K u = f` with iterative refinement;
+//! - [`fnv`]: 64-bit FNV-1a (checksums, cache keys, the GUID);
 //! - [`lawson`]: Lawson's integrating-factor RK4 for forced modal oscillators;
 //! - [`modal_map`]: a linear map of the modal state (the outputs), AVX2 at run time;
 //! - [`modal_step`]: the exact step of uncoupled modal oscillators under harmonics, blocked
@@ -20,6 +21,7 @@ pub(crate) mod band_lu;
 pub(crate) mod cholesky;
 pub(crate) mod compensated;
 pub(crate) mod eigen;
+pub(crate) mod fnv;
 pub(crate) mod inertia;
 pub(crate) mod lanczos;
 pub(crate) mod lawson;
