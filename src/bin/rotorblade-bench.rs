@@ -252,7 +252,8 @@ fn bench_phases(h: &mut Harness, dt: f64) {
         },
     );
     let fe = FeModel::assemble(&beam, &config).expect("fe");
-    let solved = rotorblade::model::variables::MAX_MODES.min(fe.n_dofs());
+    // The count the old path solved at initialization: every reported mode.
+    let solved = reference.reported_modes().map_or(0, |m| m.len());
     for k in [n as usize, solved] {
         h.run(
             "init_phase",

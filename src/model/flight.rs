@@ -113,9 +113,8 @@ pub struct FlightParameters {
     pub thrust_target: f64,
 }
 
-/// The default `trim.thrust_target`, N: the default `aero.gross_weight` (the paper's 2500 kg
-/// Bo 105).
-pub const DEFAULT_THRUST_TARGET: f64 = 24525.0;
+/// The default `trim.thrust_target`, N: the default `aero.gross_weight`.
+pub const DEFAULT_THRUST_TARGET: f64 = super::parameters::DEFAULT_GROSS_WEIGHT;
 
 /// Largest |`trim.thrust_target`|, N (ours: 100 times the default, past any helicopter).
 pub const MAX_THRUST_TARGET: f64 = 100.0 * DEFAULT_THRUST_TARGET;

@@ -179,23 +179,17 @@ impl Kind {
     }
 }
 
-/// Modes solved at initialization: the kept ones (`solver.modes`); the rest of the reported
-/// ones (`modes.frequency[1..MAX_MODES]`, the first three of each kind) are solved when first
-/// read ([`Model::reported_modes`], issue 14).
-fn modes_to_solve(params: &Parameters, n_dofs: usize) -> usize {
-    (params.modes.max(1) as usize).min(n_dofs)
-}
-
-/// Modes reported (`modes.frequency[1..MAX_MODES]`): every one up to MAX_MODES, at least
-/// `solver.modes`, at most the mesh's degrees of freedom.
-fn modes_to_report(params: &Parameters, n_dofs: usize) -> usize {
-    variables::MAX_MODES.max(params.modes as usize).min(n_dofs)
+/// Modes reported (`modes.frequency[1..MAX_MODES]`): every one up to MAX_MODES (at least
+/// `solver.modes`, which is validated to at most MAX_MODES), at most the mesh's degrees of
+/// freedom.
+fn modes_to_report(n_dofs: usize) -> usize {
+    variables::MAX_MODES.min(n_dofs)
 }
 
 /// The reported modes beyond the kept ones, solved once on first read and shared by the
 /// model's clones (the FE model they are of is immutable; a rotor-speed change starts a new
-/// one); Err: the larger eigenproblem failed, reported as NaN.
-type Reported = OnceLock<Result<Arc<shared::SharedModes>, String>>;
+/// one); None: the larger eigenproblem failed, reported as NaN.
+type Reported = OnceLock<Option<Arc<shared::SharedModes>>>;
 
 impl Model {
     /// Initialize: section analysis, closed-form frequencies, inflow and trim.
@@ -425,9 +419,11 @@ impl Model {
                 params.elements
             )));
         }
-        let n = modes_to_solve(params, fe.n_dofs());
+        // Only the kept modes (validated: 1 ≤ solver.modes ≤ the degrees of freedom); the
+        // rest of the reported ones are solved when first read ([`Model::reported_modes`],
+        // issue 14).
         let fe = Arc::new(fe);
-        let modes = shared::modes(&fe, n)?;
+        let modes = shared::modes(&fe, params.modes as usize)?;
         let derived = Derived {
             section,
             paper,
@@ -466,14 +462,13 @@ impl Model {
     /// The reported modes (`modes.frequency[1..MAX_MODES]`: up to MAX_MODES), the kept ones
     /// first; solved on first call when more than the kept ones (None if that failed).
     pub fn reported_modes(&self) -> Option<&Modes> {
-        let want = modes_to_report(&self.params, self.fe.n_dofs());
+        let want = modes_to_report(self.fe.n_dofs());
         if want <= self.modes.len() {
             return Some(&self.modes);
         }
         self.reported
-            .get_or_init(|| shared::modes(&self.fe, want).map_err(|e| e.to_string()))
+            .get_or_init(|| shared::modes(&self.fe, want).ok())
             .as_ref()
-            .ok()
             .map(|m| &***m)
     }
 
@@ -793,7 +788,7 @@ impl Model {
     /// Whether [`Model::own_outputs_into`] costs less than [`Model::outputs_into`] (the hover
     /// path; forward flight evaluates a blade's outputs whole either way).
     pub fn own_outputs_are_cheaper(&self) -> bool {
-        matches!(self.blades[0], Dynamics::Paper(_))
+        !self.is_flight()
     }
 
     /// The `order`-th time derivative of the outputs at the current time, the inputs moving

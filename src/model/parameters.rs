@@ -101,9 +101,12 @@ pub fn disk_loading_lift(gross_weight: f64, disk_area: f64, chord: f64, length: 
     gross_weight / disk_area * chord * length
 }
 
+/// The default `aero.gross_weight`, N: the paper's 2500 kg Bo 105.
+pub const DEFAULT_GROSS_WEIGHT: f64 = 24525.0;
+
 impl Default for Parameters {
     fn default() -> Self {
-        let (length, chord, gross_weight, disk_area) = (4.91, 0.27, 24525.0, 76.0);
+        let (length, chord, gross_weight, disk_area) = (4.91, 0.27, DEFAULT_GROSS_WEIGHT, 76.0);
         Parameters {
             length,
             root_offset: 0.0,
