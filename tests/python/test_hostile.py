@@ -71,6 +71,16 @@ def _serialized(inst):
     return buf
 
 
+def _restored(lib, blob, kind, name):
+    """A new instance set to the serialized FMU state `blob` (rebuilt from it alone)."""
+    other = Instance(lib, kind=kind, name=name)
+    back = c_void_p()
+    assert lib.fmi2DeSerializeFMUstate(other.c, blob, len(blob), byref(back)) == OK
+    assert lib.fmi2SetFMUstate(other.c, back) == OK
+    lib.fmi2FreeFMUstate(other.c, byref(back))
+    return other
+
+
 def _free_state_call(i):
     s = _state(i)
     return i.lib.fmi2FreeFMUstate(i.c, byref(s))

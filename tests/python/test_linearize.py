@@ -38,14 +38,16 @@ def test_rigid_flap_eigenvalues_are_the_closed_form(fmu_path, blades):
     sv = rigid(GAMMA, **{"rotor.blades": blades, "rotor.pitch_base": 0.1})
     settings, inputs = split(sv)
     lin, _ = linearize_rotor.linearize(lib, settings, inputs, 1)
-    eig = np.linalg.eigvals(lin["A"])
+    eig = list(np.linalg.eigvals(lin["A"]))
     g = GAMMA / 16
     flap = OMEGA * complex(-g, math.sqrt(1 - g * g))
-    shifts = [0.0] if blades == 1 else [0.0, OMEGA, -OMEGA]
+    # Four blades: the collective and the differential flap modes both at the blade's own
+    # eigenvalue, the cyclic ones shifted by +-i Omega; each computed eigenvalue matches once.
+    shifts = [0.0] if blades == 1 else [0.0, 0.0, OMEGA, -OMEGA]
     worst = 0.0
     for s in shifts:
         for want in (flap + 1j * s, flap.conjugate() + 1j * s):
-            got = eig[np.argmin(np.abs(eig - want))]
-            worst = max(worst, abs(got - want) / abs(flap))
+            k = int(np.argmin([abs(e - want) for e in eig]))
+            worst = max(worst, abs(eig.pop(k) - want) / abs(flap))
     print(f"\n{blades} blade(s): flap eigenvalue closed form {flap:.6f} 1/s; worst {worst:.1e}")
     assert worst < 1e-5

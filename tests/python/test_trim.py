@@ -9,7 +9,6 @@ References, each independent of the trim's code:
 * the errors the issue asks for (no trim, an undetermined trim), named in the log."""
 
 import math
-from ctypes import byref, c_void_p
 
 import fmpy
 import numpy as np
@@ -18,7 +17,7 @@ from fmpy import simulate_fmu
 
 from fmi2_raw import CS, ME, OK, Instance, Library
 from flight_setup import OMEGA, RHO
-from test_hostile import _serialized, expect_error
+from test_hostile import _restored, _serialized, expect_error
 from test_rotor import blade_element, rigid_rotor
 
 FMU_PATH = None
@@ -141,7 +140,8 @@ def test_no_trim_is_a_clear_error_and_the_instance_stays_usable(lib, kind):
 
 def test_trimmed_controls_survive_an_fmu_state_and_are_zero_without_trim(lib):
     """The controls are calculated parameters: 0 without trim; with trim, restored with an
-    FMU state (rebuilt from the parameters, the trim solved again, deterministically)."""
+    FMU state (the model rebuilt from the state's parameters, the controls carried in the
+    state)."""
     inst = configured(lib, CS, [("hub.velocity[1]", 30.0)], [("rotor.blades", 4)])
     assert inst.exit_init() == OK
     assert [inst.get_real(n)[1] for n in CONTROLS] == [0.0, 0.0, 0.0]
@@ -153,12 +153,8 @@ def test_trimmed_controls_survive_an_fmu_state_and_are_zero_without_trim(lib):
     blob = _serialized(inst)
     assert inst.do_step(0.0, 1e-3) == OK
     w1 = inst.get_real("blade[2].tip.w")[1]
-    # Restore into a second instance: rebuilt from the blob's parameters alone.
-    other = Instance(lib, kind=CS, name="other")
-    back = c_void_p()
-    assert lib.fmi2DeSerializeFMUstate(other.c, blob, len(blob), byref(back)) == OK
-    assert lib.fmi2SetFMUstate(other.c, back) == OK
-    lib.fmi2FreeFMUstate(other.c, byref(back))
+    # Restore into a second instance: rebuilt from the blob alone.
+    other = _restored(lib, blob, CS, "other")
     assert [other.get_real(n)[1] for n in CONTROLS] == before
     assert other.do_step(0.0, 1e-3) == OK
     assert other.get_real("blade[2].tip.w")[1] == w1
@@ -188,11 +184,7 @@ def test_rotor_speed_change_retrims_and_an_fmu_state_restores_it_exactly(lib):
     blob = _serialized(inst)
     assert inst.do_step(t, 1e-3) == OK
     want = [inst.get_real(n)[1] for n in ("rotor.thrust", "blade[3].tip.w", "hub.moment[2]")]
-    other = Instance(lib, kind=CS, name="restored")
-    back = c_void_p()
-    assert lib.fmi2DeSerializeFMUstate(other.c, blob, len(blob), byref(back)) == OK
-    assert lib.fmi2SetFMUstate(other.c, back) == OK
-    lib.fmi2FreeFMUstate(other.c, byref(back))
+    other = _restored(lib, blob, CS, "restored")
     assert [other.get_real(n)[1] for n in CONTROLS] == after
     assert other.do_step(t, 1e-3) == OK
     got = [other.get_real(n)[1] for n in ("rotor.thrust", "blade[3].tip.w", "hub.moment[2]")]
