@@ -131,7 +131,7 @@ int main(int argc, char **argv) {
     int repeats = argc > 2 ? atoi(argv[2]) : 5;
     int sparse = argc > 3 && argv[3][0] == 's';
     if (steps < 1 || repeats < 1 || repeats > 100) {
-        fprintf(stderr, "usage: %s STEPS REPEATS\n", argv[0]);
+        fprintf(stderr, "usage: %s STEPS REPEATS [dense|sparse]\n", argv[0]);
         return 2;
     }
     static Floor f;
@@ -180,13 +180,9 @@ int main(int argc, char **argv) {
         }
         times[r] = (now() - t0) / (double)steps * 1e9;
     }
-    double sorted[100];
-    for (int r = 0; r < repeats; ++r) {
-        sorted[r] = times[r];
-    }
-    qsort(sorted, (size_t)repeats, sizeof(double), cmp);
+    qsort(times, (size_t)repeats, sizeof(double), cmp);
     printf("{\"ns_per_step_min\": %.3f, \"ns_per_step\": %.3f, \"steps\": %ld, \"map\": \"%s\", "
            "\"checksum\": %.6g}\n",
-           sorted[0], sorted[repeats / 2], steps, sparse ? "sparse" : "dense", sum);
+           times[0], times[repeats / 2], steps, sparse ? "sparse" : "dense", sum);
     return 0;
 }

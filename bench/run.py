@@ -219,13 +219,16 @@ def floor(quick):
     issue's dense 9 x 25 output map and with RotorBlade's own sparse one."""
     if not FLOOR.exists():
         return {"available": False, "why": f"{FLOOR} was not built (make bench builds it)"}
+    def run(exe, kind):
+        r = subprocess.run([str(exe), "100000" if quick else "1000000", "5", kind],
+                           capture_output=True, text=True)
+        return json.loads(r.stdout) if r.returncode == 0 else r.stderr.strip()
+
     out = {"available": True}
     for kind in ("dense", "sparse"):
-        r = subprocess.run([str(FLOOR), "100000" if quick else "1000000", "5", kind],
-                           capture_output=True, text=True)
-        if r.returncode != 0:
-            return {"available": False, "why": f"floor failed: {r.stderr.strip()}"}
-        out[kind] = json.loads(r.stdout)
+        out[kind] = run(FLOOR, kind)
+        if isinstance(out[kind], str):
+            return {"available": False, "why": f"floor failed: {out[kind]}"}
     # The table's floor is the issue's statement of it (dense).
     out.update({k: out["dense"][k] for k in ("ns_per_step_min", "ns_per_step")})
     # For information (no target): the same floor built for AVX2 + FMA (-mavx2 -mfma, GCC
@@ -234,10 +237,9 @@ def floor(quick):
     cpuinfo = pathlib.Path("/proc/cpuinfo")
     flags = cpuinfo.read_text() if cpuinfo.exists() else ""
     if FLOOR_AVX2.exists() and " avx2" in flags and " fma" in flags:
-        r = subprocess.run([str(FLOOR_AVX2), "100000" if quick else "1000000", "5", "dense"],
-                           capture_output=True, text=True)
-        if r.returncode == 0:
-            out["dense_avx2"] = json.loads(r.stdout)
+        avx = run(FLOOR_AVX2, "dense")
+        if not isinstance(avx, str):
+            out["dense_avx2"] = avx
     return out
 
 
