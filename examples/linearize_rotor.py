@@ -20,33 +20,25 @@ hover with uncoupled blades the collective and differential eigenvalues are the 
 the cyclic pair shifted by +-Omega; tests/rotor_linearize.rs checks that exactly).
 """
 import argparse
-import atexit
 import csv
 import ctypes
 import math
 import pathlib
-import shutil
 import sys
-import tempfile
-import zipfile
 
 import numpy as np
 from fmpy import read_model_description
 
 HERE = pathlib.Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+from native import Mode, _check, library  # noqa: E402
 c_double_p = ctypes.POINTER(ctypes.c_double)
 
 
 def load(fmu):
-    # The library stays loaded for the process; its folder is removed at exit.
-    folder = tempfile.mkdtemp(prefix="rotorblade-linearize-")
-    atexit.register(shutil.rmtree, folder, True)
-    zipfile.ZipFile(fmu).extractall(folder)
-    lib = ctypes.CDLL(str(pathlib.Path(folder) / "binaries" / "linux64" / "RotorBlade.so"))
-    lib.rb_last_error.restype = ctypes.c_char_p
-    lib.rb_config_new.restype = ctypes.c_void_p
-    lib.rb_config_free.argtypes = [ctypes.c_void_p]
-    lib.rb_config_set_real.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_double]
+    """The C API on the FMU's binary (`native.library`, as the other examples), with the
+    instance and linearization functions this example calls."""
+    lib = library(pathlib.Path(fmu).read_bytes())
     lib.rb_config_set_integer.argtypes = [ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int32]
     lib.rb_instance_new_at.argtypes = [ctypes.c_void_p, ctypes.c_double,
                                        ctypes.POINTER(ctypes.c_char_p), c_double_p,
@@ -61,30 +53,15 @@ def load(fmu):
     lib.rb_linearization_name.argtypes = [ctypes.c_void_p, ctypes.c_int32, ctypes.c_size_t]
     lib.rb_linearization_name.restype = ctypes.c_char_p
     lib.rb_linearization_free.argtypes = [ctypes.c_void_p]
-    lib.rb_modal_analysis.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.c_double,
-                                      ctypes.c_size_t, ctypes.POINTER(ctypes.c_void_p)]
-    lib.rb_modes_count.argtypes = [ctypes.c_void_p]
-    lib.rb_modes_count.restype = ctypes.c_size_t
-    lib.rb_modes_free.argtypes = [ctypes.c_void_p]
     return lib
-
-
-class Mode(ctypes.Structure):
-    _fields_ = [("frequency", ctypes.c_double), ("kind", ctypes.c_int32),
-                ("bending_share", ctypes.c_double)]
-
-
-def check(lib, status, what):
-    if status != 0:
-        raise RuntimeError(f"{what}: {lib.rb_last_error().decode()}")
 
 
 def configure(lib, cfg, settings):
     for name, value in settings.items():
         if isinstance(value, int):
-            check(lib, lib.rb_config_set_integer(cfg, name.encode(), value), name)
+            _check(lib, lib.rb_config_set_integer(cfg, name.encode(), value), name)
         else:
-            check(lib, lib.rb_config_set_real(cfg, name.encode(), value), name)
+            _check(lib, lib.rb_config_set_real(cfg, name.encode(), value), name)
 
 
 def linearize(lib, settings, inputs, samples):
@@ -95,28 +72,28 @@ def linearize(lib, settings, inputs, samples):
         names = (ctypes.c_char_p * len(inputs))(*[n.encode() for n in inputs])
         values = (ctypes.c_double * len(inputs))(*inputs.values())
         inst = ctypes.c_void_p()
-        check(lib, lib.rb_instance_new_at(cfg, 0.0, names, values, len(inputs),
+        _check(lib, lib.rb_instance_new_at(cfg, 0.0, names, values, len(inputs),
                                           ctypes.byref(inst)), "rb_instance_new_at")
         try:
             trim = {}
             for n in ("rotor.thrust", "hub.moment[1]", "hub.moment[2]"):
                 v = ctypes.c_double()
-                check(lib, lib.rb_instance_output(inst, n.encode(), ctypes.byref(v)), n)
+                _check(lib, lib.rb_instance_output(inst, n.encode(), ctypes.byref(v)), n)
                 trim[n] = v.value
             lin = ctypes.c_void_p()
-            check(lib, lib.rb_instance_linearize(inst, samples, ctypes.byref(lin)),
+            _check(lib, lib.rb_instance_linearize(inst, samples, ctypes.byref(lin)),
                   "rb_instance_linearize")
         finally:
             lib.rb_instance_free(inst)
         try:
             dims = [ctypes.c_size_t() for _ in range(3)]
-            check(lib, lib.rb_linearization_dims(lin, *[ctypes.byref(d) for d in dims]), "dims")
+            _check(lib, lib.rb_linearization_dims(lin, *[ctypes.byref(d) for d in dims]), "dims")
             nx, nu, ny = (d.value for d in dims)
             shapes = {"A": (nx, nx), "B": (nx, nu), "C": (ny, nx), "D": (ny, nu)}
             out = {}
             for key, (r, c) in shapes.items():
                 buf = (ctypes.c_double * (r * c))()
-                check(lib, lib.rb_linearization_matrix(lin, key.encode(), buf, r * c), key)
+                _check(lib, lib.rb_linearization_matrix(lin, key.encode(), buf, r * c), key)
                 out[key] = np.array(buf).reshape(r, c)
             for kind, key, n in ((0, "states", nx), (1, "inputs", nu), (2, "outputs", ny)):
                 out[key] = [lib.rb_linearization_name(lin, kind, i).decode() for i in range(n)]
@@ -134,13 +111,12 @@ def blade_frequencies(lib, settings, omega, n):
         configure(lib, cfg, {k: v for k, v in settings.items()
                              if not k.startswith(("trim.", "rotor.blades"))})
         modes = ctypes.c_void_p()
-        check(lib, lib.rb_modal_analysis(cfg, omega, 0.0, n, ctypes.byref(modes)), "modes")
+        _check(lib, lib.rb_modal_analysis(cfg, omega, 0.0, n, ctypes.byref(modes)), "modes")
         try:
-            lib.rb_modes_get.argtypes = [ctypes.c_void_p, ctypes.c_size_t, ctypes.POINTER(Mode)]
             f = []
             for i in range(lib.rb_modes_count(modes)):
                 m = Mode()
-                check(lib, lib.rb_modes_get(modes, i, ctypes.byref(m)), "mode")
+                _check(lib, lib.rb_modes_get(modes, i, ctypes.byref(m)), "mode")
                 f.append(m.frequency)
             return f
         finally:
