@@ -41,29 +41,36 @@ fn revolution_means(m: &mut Model, steps: usize) -> [f64; 3] {
     s.map(|v| v / steps as f64)
 }
 
-#[test]
-fn trim_meets_thrust_and_zero_hub_moments_in_the_stepped_response() {
+/// The trim at μ = 0.1, 0.2, 0.3 and the model stepped over the next revolution from it
+/// (its own adaptive steps): the stepped means of thrust, roll and pitch moment against the
+/// target and zero, within `thrust` (relative) and `moments` (of T R).
+fn stepped_means_meet_the_trim(inflow: InflowKind, thrust_bound: f64, moment_bound: f64) {
     let thrust = 20000.0;
     for mu in [0.1, 0.2, 0.3] {
-        let mut m = trimmed(mu, thrust);
+        let mut m = trimmed_with(mu, thrust, inflow);
         let c = m.derived().trim;
         let radius = m.params().root_offset + m.params().length;
         let means = revolution_means(&mut m, 360);
         let scale = thrust * radius;
         println!(
-            "mu {mu}: controls {c:?} rad; stepped means: thrust {:.3e} rel, roll {:.3e}, pitch {:.3e} of T R",
+            "{inflow:?} mu {mu}: controls {c:?} rad; stepped means: thrust {:.3e} rel, roll {:.3e}, pitch {:.3e} of T R",
             means[0] / thrust - 1.0,
             means[1] / scale,
             means[2] / scale
         );
-        // The thrust to the trim's integration error (its fixed steps against the model's
-        // adaptive ones, measured ≤ 2e-8), the moments to the 1e-6 of T R.
-        assert!((means[0] / thrust - 1.0).abs() < 5e-7, "{means:?}");
+        assert!((means[0] / thrust - 1.0).abs() < thrust_bound, "{means:?}");
         assert!(
-            means[1].abs() < 1e-6 * scale && means[2].abs() < 1e-6 * scale,
+            means[1].abs() < moment_bound * scale && means[2].abs() < moment_bound * scale,
             "{means:?}"
         );
     }
+}
+
+#[test]
+fn trim_meets_thrust_and_zero_hub_moments_in_the_stepped_response() {
+    // The thrust to the trim's integration error (its fixed steps against the model's
+    // adaptive ones, measured ≤ 2e-8), the moments to the 1e-6 of T R.
+    stepped_means_meet_the_trim(InflowKind::Uniform, 5e-7, 1e-6);
 }
 
 /// Continuity in μ: at nine equally spaced μ from 0.1 to 0.3 each control is a smooth curve —
@@ -94,23 +101,5 @@ fn trimmed_controls_are_continuous_in_advance_ratio() {
 /// ≤ 4.5e-6 of T R at μ = 0.1…0.3) and bounded a few times above.
 #[test]
 fn pitt_peters_trim_in_the_stepped_response() {
-    let thrust = 20000.0;
-    for mu in [0.1, 0.2, 0.3] {
-        let mut m = trimmed_with(mu, thrust, InflowKind::PittPeters);
-        let c = m.derived().trim;
-        let radius = m.params().root_offset + m.params().length;
-        let means = revolution_means(&mut m, 360);
-        let scale = thrust * radius;
-        println!(
-            "Pitt-Peters mu {mu}: controls {c:?} rad; stepped means: thrust {:.3e} rel, roll {:.3e}, pitch {:.3e} of T R",
-            means[0] / thrust - 1.0,
-            means[1] / scale,
-            means[2] / scale
-        );
-        assert!((means[0] / thrust - 1.0).abs() < 1e-4, "{means:?}");
-        assert!(
-            means[1].abs() < 2e-5 * scale && means[2].abs() < 2e-5 * scale,
-            "{means:?}"
-        );
-    }
+    stepped_means_meet_the_trim(InflowKind::PittPeters, 1e-4, 2e-5);
 }
