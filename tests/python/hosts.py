@@ -32,11 +32,15 @@ def _vr(fmu, name):
     return {v.name: v.valueReference for v in read_model_description(fmu).modelVariables}[name]
 
 
-def fmpy_cs(fmu):
+def _fmpy_cs_series(fmu, output, **options):
     import fmpy
 
-    r = fmpy.simulate_fmu(fmu, output=[OUTPUT], output_interval=STEP)
-    return np.asarray(r["time"]), np.asarray(r[OUTPUT])
+    r = fmpy.simulate_fmu(fmu, output=[output], output_interval=STEP, **options)
+    return np.asarray(r["time"]), np.asarray(r[output])
+
+
+def fmpy_cs(fmu):
+    return _fmpy_cs_series(fmu, OUTPUT)
 
 
 def fmpy_me(fmu):
@@ -91,11 +95,8 @@ INITIAL_STEPS = 50
 
 
 def fmpy_cs_rotor(fmu):
-    import fmpy
-
-    r = fmpy.simulate_fmu(fmu, output=[ROTOR_OUTPUT], output_interval=STEP, step_size=STEP,
-                          stop_time=ROTOR_STOP, start_values=ROTOR)
-    return np.asarray(r["time"]), np.asarray(r[ROTOR_OUTPUT])
+    return _fmpy_cs_series(fmu, ROTOR_OUTPUT, step_size=STEP, stop_time=ROTOR_STOP,
+                           start_values=ROTOR)
 
 
 def libcosim_rotor(fmu):
@@ -172,26 +173,25 @@ def ecos(fmu):
     return _ecos_series(fmu, "blade", OUTPUT, N_STEPS)
 
 
-def c_host(fmi_host, unzipdir):
-    """tests/c/fmi_host.c: dlopen() and the plain fmi2 functions, time = k * h."""
-    out = subprocess.run([fmi_host, unzipdir, "series", str(STOP), str(STEP)],
+def _c_host_series(fmi_host, unzipdir, mode, *args):
+    """tests/c/fmi_host.c in `mode` with `args`: its (time, value) lines."""
+    out = subprocess.run([fmi_host, unzipdir, mode, *map(str, args)],
                          capture_output=True, text=True, timeout=120, check=False)
     if out.returncode != 0:
-        raise RuntimeError(f"fmi_host failed ({out.returncode}): {out.stderr}")
+        raise RuntimeError(f"fmi_host {mode} failed ({out.returncode}): {out.stderr}")
     data = np.loadtxt(out.stdout.splitlines())
     return data[:, 0], data[:, 1]
+
+
+def c_host(fmi_host, unzipdir):
+    """tests/c/fmi_host.c: dlopen() and the plain fmi2 functions, time = k * h."""
+    return _c_host_series(fmi_host, unzipdir, "series", STOP, STEP)
 
 
 def c_host_rotor(fmi_host, unzipdir):
     """The rotor case (ROTOR) through tests/c/fmi_host.c's `rotor` mode."""
-    out = subprocess.run([fmi_host, unzipdir, "rotor", str(ROTOR_STOP), str(STEP),
-                          str(ROTOR["rotor.blades"]), str(ROTOR["hub.velocity[1]"]),
-                          str(ROTOR["rotor.cyclic_sin"])],
-                         capture_output=True, text=True, timeout=120, check=False)
-    if out.returncode != 0:
-        raise RuntimeError(f"fmi_host rotor failed ({out.returncode}): {out.stderr}")
-    data = np.loadtxt(out.stdout.splitlines())
-    return data[:, 0], data[:, 1]
+    return _c_host_series(fmi_host, unzipdir, "rotor", ROTOR_STOP, STEP, ROTOR["rotor.blades"],
+                          ROTOR["hub.velocity[1]"], ROTOR["rotor.cyclic_sin"])
 
 
 HOSTS = {"fmpy_cs": fmpy_cs, "fmpy_me": fmpy_me, "libcosim": libcosim, "ecos": ecos,
