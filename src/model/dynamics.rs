@@ -149,10 +149,7 @@ impl Dynamics {
     /// Advance from t by h.
     pub fn step(&mut self, t: f64, h: f64) -> Result<(), ResponseError> {
         match self {
-            Dynamics::Paper(r) => {
-                r.step(t, h);
-                Ok(())
-            }
+            Dynamics::Paper(r) => r.step(t, h),
             Dynamics::Flight(f) => f.step(t, h),
         }
     }

@@ -105,7 +105,7 @@ pub struct FlightParameters {
     /// `aero.elastic_twist`: the elastic twist enters the angle of attack.
     pub elastic_twist: bool,
     /// `solver.tolerance`: the relative local error per sub-step of the forward-flight
-    /// stepping.
+    /// stepping, and of the hover stepping with aerodynamic damping under a gust.
     pub tolerance: f64,
     /// `trim.mode`.
     pub trim: TrimMode,

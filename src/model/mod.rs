@@ -301,14 +301,16 @@ impl Model {
                 )?,
             )));
         }
-        Ok(Dynamics::Paper(Response::new(
+        let mut response = Response::new(
             fe,
             modes,
             params.modes as usize,
             params.damping_ratio,
             &Self::load(params, derived, inputs),
             u0,
-        )?))
+        )?;
+        response.set_tolerance(params.flight.tolerance);
+        Ok(Dynamics::Paper(response))
     }
 
     /// What the paper response needs for the frame outputs: the centrifugal root tension

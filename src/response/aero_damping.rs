@@ -16,12 +16,25 @@
 //! block-triangular exponential). With V∞ = 0 the stepping is exact at any step size, held
 //! or moving inputs alike.
 //!
-//! With V∞ ≠ 0 it is not exact: second order in h (the frozen sin ψ). Measured (ours, issue
-//! 16), default blade, 0.1 s, relative error of tip.theta_dot against the same run at
-//! h = 0.05 ms: V∞ = 5 m/s: 3.0e-6 at h = 1 ms, 1.1e-5 at 2 ms; V∞ = 10: 1.3e-5 at 1 ms
-//! (6.0e-5 with the first-order term alone), 3.0e-2 at 20 ms; V∞ = 20: 6.0e-5; V∞ = 40:
-//! 4.9e-4 at 1 ms (about V∞²h²). The stated bound, tested in
-//! tests/python/test_conformance.py: below 3e-5 for V∞ ≤ 10 m/s at h ≤ 1 ms.
+//! With V∞ ≠ 0 it is not exact: second order in h (the frozen sin ψ). Measured (ours),
+//! default blade, 0.1 s, one step per host step, relative error of tip.theta_dot against the
+//! same run at h = 0.05 ms: V∞ = 5 m/s: 3.0e-6 at h = 1 ms, 1.1e-5 at 2 ms; V∞ = 10: 1.3e-5
+//! at 1 ms (6.0e-5 with the first-order term alone), 3.0e-2 at 20 ms; V∞ = 20: 6.0e-5;
+//! V∞ = 40: 4.9e-4 at 1 ms (about V∞²h²). So the host's step would show in the result.
+//!
+//! **Sub-steps.** Each communication step is therefore split into n equal sub-steps
+//! ([`AeroDamping::substeps`]), n the least for which the step-doubling estimate of one
+//! sub-step's local error ([`AeroDamping::error_estimate`]: the propagator of one sub-step
+//! against two of half the size, largest over the phase, relative to the state in the energy
+//! scaling) meets `solver.tolerance`. The estimate is a function of (h, V∞) only, found once
+//! and remembered with the propagators of its sub-step, so a constant host step and gust cost
+//! no rebuilds; with V∞ = 0 it is one sub-step, the exact stepping as before. Measured (ours),
+//! V∞ = 10 m/s moving at 5 m/s², the collective at 0.2 rad/s, 0.2 s, against RK4 on the
+//! modal equations at 5 µs (src/response/step_size_tests.rs): at the default tolerance 10⁻⁷
+//! the sub-step is 0.17 ms and one 20 ms step and twenty 1 ms steps both land within
+//! 3.2·10⁻⁶ of the peak tip θ̇ (7.9·10⁻² for the 20 ms step as one step); at 10⁻¹⁰, 3.2·10⁻⁸
+//! (the error goes as tol^(2/3), the rule's order). The estimate exceeds the actual local
+//! error by a factor 4 to 50 over sub-steps of 0.2 to 4 ms.
 //!
 //! The quasi-static residual of the truncated modes is not damped (it carries no velocity).
 
@@ -58,7 +71,17 @@ pub struct AeroDamping {
     /// Scratch state (no allocation per step).
     x: DVector<f64>,
     xn: DVector<f64>,
+    /// The last sub-step count chosen: (communication step, gust bound, count).
+    split: (f64, f64, usize),
 }
+
+/// Phases ψ at which the sub-step's error estimate is evaluated (its largest value counts):
+/// the error is a trigonometric polynomial in ψ of degree ≤ 4 (s² in each of two half steps),
+/// so 32 samples find its maximum to within a few per cent.
+const PHASES: usize = 32;
+
+/// Most sub-steps of one communication step before the step is refused (as forward flight).
+pub(crate) const MAX_SUBSTEPS: usize = 1 << 14;
 
 impl AeroDamping {
     /// Build the damping matrices of `shapes` (free DOFs × N) on `fe`.
@@ -113,6 +136,7 @@ impl AeroDamping {
             gp: Vec::new(),
             x: DVector::zeros(2 * n),
             xn: DVector::zeros(2 * n),
+            split: (f64::NAN, f64::NAN, 1),
         }
     }
 
@@ -129,6 +153,120 @@ impl AeroDamping {
         a
     }
 
+    /// The periodic part A₁ of the system matrix per unit V∞ sin ψ: −C₁ on the velocities.
+    fn periodic_system(&self) -> DMatrix<f64> {
+        let n = self.n;
+        let mut a1 = DMatrix::zeros(2 * n, 2 * n);
+        let mut blk = a1.view_mut((n, n), (n, n));
+        blk -= &self.c1;
+        a1
+    }
+
+    /// The homogeneous propagator's expansion exp(h(A + sA₁)) = E₀ + sE₁ + s²E₂ + O(s³),
+    /// from Van Loan's block-triangular exponential of [[A, A₁, 0], [0, A, A₁], [0, 0, A]]
+    /// (C. F. Van Loan, "Computing integrals involving the matrix exponential", IEEE Trans.
+    /// Autom. Control 23 (1978) 395–404), as [`AeroDamping::prepare`] builds it with the
+    /// forcing.
+    fn expansion(a: &DMatrix<f64>, a1: &DMatrix<f64>, h: f64) -> [DMatrix<f64>; 3] {
+        let d = a.nrows();
+        let mut big = DMatrix::zeros(3 * d, 3 * d);
+        for blk in [0, d, 2 * d] {
+            big.view_mut((blk, blk), (d, d)).copy_from(a);
+        }
+        big.view_mut((0, d), (d, d)).copy_from(a1);
+        big.view_mut((d, 2 * d), (d, d)).copy_from(a1);
+        let ex = (big * h).exp();
+        [0, d, 2 * d].map(|c| ex.view((0, c), (d, d)).into_owned())
+    }
+
+    /// The local error of one step of `h` at gust amplitude `v`, relative to the state, by
+    /// step doubling on the homogeneous propagator (Hairer, Nørsett & Wanner, *Solving ODEs
+    /// I*, §II.4): the rule's step M_h(ψ) = E₀ + s E₁ + s² E₂ with s = v sin ψ at the step's
+    /// midpoint, against two half steps M_{h/2}(ψ + Ωh/2)·M_{h/2}(ψ). The rule's local error is
+    /// O(h³), so the halves carry a quarter of the full step's and the difference three
+    /// quarters: the estimate is 4/3 of it. Measured in the energy scaling S = diag(ωᵢ, 1)
+    /// (the displacement ωᵢqᵢ and the velocity q̇ᵢ of every mode on one footing) as the induced
+    /// max-norm ‖S ΔM S⁻¹‖∞, largest over [`PHASES`] phases ψ: the sub-step's error is at most
+    /// this times ‖S x‖∞ whatever the state and the phase. The forcing enters the step through
+    /// the same frozen periodic damping and is covered by the same relative bound on the
+    /// response it drives.
+    pub(super) fn error_estimate(&self, h: f64, v: f64, w: &[f64], zeta: f64, omega: f64) -> f64 {
+        let n = self.n;
+        let a = self.system(w, zeta);
+        let a1 = self.periodic_system();
+        let full = Self::expansion(&a, &a1, h);
+        let half = Self::expansion(&a, &a1, h / 2.0);
+        let at = |e: &[DMatrix<f64>; 3], s: f64| &e[0] + &e[1] * s + &e[2] * (s * s);
+        // S ΔM S⁻¹: row i scaled by Sᵢ, column j by 1/Sⱼ.
+        let scale = |i: usize| if i < n { w[i] } else { 1.0 };
+        let mut worst: f64 = 0.0;
+        for k in 0..PHASES {
+            let psi = std::f64::consts::TAU * k as f64 / PHASES as f64;
+            let s = |frac: f64| v * (psi + omega * h * frac).sin();
+            let m_full = at(&full, s(0.5));
+            let m_pair = at(&half, s(0.75)) * at(&half, s(0.25));
+            let d = m_full - m_pair;
+            for i in 0..2 * n {
+                let row: f64 = (0..2 * n)
+                    .map(|j| d[(i, j)].abs() * scale(i) / scale(j))
+                    .sum();
+                worst = worst.max(row);
+            }
+        }
+        4.0 / 3.0 * worst
+    }
+
+    /// The number of equal sub-steps of the communication step `h` whose error estimate
+    /// ([`AeroDamping::error_estimate`]) at gust amplitudes up to `v` meets `tolerance`: one
+    /// when `v` = 0 (the stepping is exact), else grown by the cube root of the estimate's
+    /// excess (the local error is O(h³)) until it meets it. Remembered for the last (h, v):
+    /// a constant host step and gust cost one choice. A function of (h, v) and the model
+    /// alone, never of the state, so that a restored FMU state repeats the run to the bit.
+    #[allow(clippy::too_many_arguments)]
+    pub fn substeps(
+        &mut self,
+        h: f64,
+        v: f64,
+        w: &[f64],
+        zeta: f64,
+        omega: f64,
+        tolerance: f64,
+    ) -> Result<usize, String> {
+        if v == 0.0 {
+            return Ok(1);
+        }
+        let (ch, cv, cn) = self.split;
+        if cv == v && (h - ch).abs() <= 1e-12 * h.abs() {
+            return Ok(cn);
+        }
+        let mut n = 1usize;
+        loop {
+            let est = self.error_estimate(h / n as f64, v, w, zeta, omega);
+            if est <= tolerance {
+                break;
+            }
+            if !est.is_finite() || n >= MAX_SUBSTEPS {
+                return Err(format!(
+                    "the error estimate {est:.3e} of {n} sub-steps still exceeds \
+                     solver.tolerance = {tolerance:e} (at most {MAX_SUBSTEPS} sub-steps)"
+                ));
+            }
+            // Aim 10 % below the tolerance, at least one more sub-step.
+            let grow = (est / (0.9 * tolerance)).cbrt();
+            n = ((n as f64 * grow).ceil() as usize)
+                .max(n + 1)
+                .min(MAX_SUBSTEPS);
+        }
+        self.split = (h, v, n);
+        Ok(n)
+    }
+
+    /// The sub-step count of the last communication step (one when exact).
+    #[cfg(test)]
+    pub(super) fn last_substeps(&self) -> usize {
+        self.split.2
+    }
+
     /// Build the propagators for step `h` (when `h` changes).
     #[allow(clippy::needless_range_loop)]
     pub fn prepare(&mut self, h: f64, w: &[f64], zeta: f64, omega: f64, modal_load: &[[f64; 3]]) {
@@ -139,9 +277,7 @@ impl AeroDamping {
         let m = 2 * n + 5;
         let a = self.system(w, zeta);
         let az = super::z_generator(omega);
-        let mut a1 = DMatrix::zeros(2 * n, 2 * n);
-        let mut blk = a1.view_mut((n, n), (n, n));
-        blk -= &self.c1;
+        let a1 = self.periodic_system();
         self.g0.clear();
         self.g1.clear();
         self.g2.clear();

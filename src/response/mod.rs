@@ -40,6 +40,8 @@
 
 mod aero_damping;
 mod functionals;
+#[cfg(test)]
+mod step_size_tests;
 
 use crate::numeric::{modal_map, modal_step};
 use crate::structure::fem::{FeModel, Modes};
@@ -377,6 +379,9 @@ pub struct Response {
     combined_valid: bool,
     /// The aerodynamic damping of `aero.damping`, when on.
     aero: Option<AeroDamping>,
+    /// `solver.tolerance`: the relative local error accepted per sub-step where the stepping
+    /// is not exact (the periodic aerodynamic damping of a gust).
+    tolerance: f64,
     /// The order-0 outputs as one linear map (without aerodynamic damping): `y = Σᵢ (Qᵢ qᵢ +
     /// Vᵢ q̇ᵢ) + Σⱼ Zⱼ zⱼ(t)`, the mode accelerations and the residual folded in; see
     /// [`OutputMap`].
@@ -515,7 +520,8 @@ impl std::error::Error for ResponseError {}
 impl Response {
     /// Set up on the first `n_modes` of `modes`, with modal damping ratio `damping` and the
     /// initial displacement u₀ (full free-DOF vector, at rest) projected by the mass matrix,
-    /// qᵢ(0) = φᵢᵀ M u₀.
+    /// qᵢ(0) = φᵢᵀ M u₀. The stepping that is not exact meets the default `solver.tolerance`
+    /// until [`Response::set_tolerance`] says otherwise.
     pub fn new(
         fe: &FeModel,
         modes: &Modes,
@@ -590,6 +596,7 @@ impl Response {
             combined: modal_step::Coefficients::zeros(),
             combined_valid: false,
             aero,
+            tolerance: crate::model::FlightParameters::default().tolerance,
             map: OutputMap::default(),
             carrier: Azimuth::NONE,
             rotation: (f64::NAN, 0.0, 1.0),
@@ -614,6 +621,12 @@ impl Response {
         }
         r.rebuild_load(load);
         Ok(r)
+    }
+
+    /// `solver.tolerance`: the relative local error accepted per sub-step where the stepping
+    /// is not exact ([`Response::step`]).
+    pub fn set_tolerance(&mut self, tolerance: f64) {
+        self.tolerance = tolerance;
     }
 
     /// The inputs move along their rates over the step.
@@ -849,31 +862,81 @@ impl Response {
     /// Advance from time `t` by `h`, the inputs held (or moving along their rates over the
     /// step). With rates, the caller then sets the load at t + h ([`Response::set_load`]):
     /// the model owns the inputs and moves them once (`Model::step`).
-    pub fn step(&mut self, t: f64, h: f64) {
+    ///
+    /// Exact at any `h` but for the periodic aerodynamic damping of a gust (`aero.damping`,
+    /// V∞ ≠ 0 somewhere on the step): that step is split into equal sub-steps, as many as
+    /// its error estimate needs to meet `solver.tolerance` ([`AeroDamping::substeps`]), so
+    /// that the result does not depend on the host's step beyond the tolerance. Refused,
+    /// nothing moved, when more than the most sub-steps would be needed.
+    pub fn step(&mut self, t: f64, h: f64) -> Result<(), ResponseError> {
         let interpolated = self.interpolated();
         if let Some(aero) = self.aero.as_mut() {
-            aero.prepare(h, &self.w, self.damping, self.omega, &self.modal_load);
-            // Interpolated inputs: the exact polynomial forcing for the constant damping, and
-            // the coefficients at the step's midpoint for the periodic part's first-order term.
-            let (held, v_inf, poly) = if interpolated {
-                aero.prepare_polynomial(&self.w, self.damping, self.omega, &self.modal_load);
-                let mid = self.inputs.advanced(h / 2.0);
-                let coeff = mid.coefficients(self.omega, self.r0);
-                (coeff.map(|k| k.map(|j| j[0])), mid.v_inf, Some(&self.load))
+            // The gust's largest amplitude on the step (V∞ is linear over it), rounded up to
+            // a quarter power of two so that a gust moving along its rate keeps its
+            // sub-step count for many steps (the estimate grows with it: conservative).
+            let v_end = self.inputs.v_inf + self.inputs.rates[1] * h;
+            let v_peak = self.inputs.v_inf.abs().max(v_end.abs());
+            let v_bound = if v_peak > 0.0 {
+                ((4.0 * v_peak.log2()).ceil() / 4.0).exp2()
             } else {
-                // Held inputs: the load's own coefficients.
-                (self.load.map(|k| k.map(|j| j[0])), self.inputs.v_inf, None)
+                0.0
             };
-            aero.step(
-                &mut self.x,
-                t,
-                h,
-                &held,
-                poly,
-                v_inf,
-                self.omega,
-                self.inputs.azimuth,
-            );
+            let n = aero
+                .substeps(
+                    h,
+                    v_bound,
+                    &self.w,
+                    self.damping,
+                    self.omega,
+                    self.tolerance,
+                )
+                .map_err(|e| {
+                    ResponseError(format!(
+                        "the damped hover step (aero.damping) from t = {t:e} s over {h:e} s \
+                         at V∞ up to {v_peak:e} m/s: {e}; take shorter communication steps \
+                         or a larger solver.tolerance"
+                    ))
+                })?;
+            let hs = if n == 1 { h } else { h / n as f64 };
+            aero.prepare(hs, &self.w, self.damping, self.omega, &self.modal_load);
+            if interpolated {
+                aero.prepare_polynomial(&self.w, self.damping, self.omega, &self.modal_load);
+            }
+            for i in 0..n {
+                // Sub-step i starts at tᵢ = t + i·hs with the inputs moved along their rates
+                // to there (the load's polynomials restart at each sub-step).
+                let (ti, start) = if i == 0 {
+                    (t, self.inputs)
+                } else {
+                    (t + i as f64 * hs, self.inputs.advanced(i as f64 * hs))
+                };
+                // Interpolated inputs: the exact polynomial forcing for the constant damping,
+                // and the coefficients at the sub-step's midpoint for the periodic part's
+                // terms.
+                let (held, v_inf, poly) = if interpolated {
+                    let mid = start.advanced(hs / 2.0);
+                    let coeff = mid.coefficients(self.omega, self.r0);
+                    let poly = if i == 0 {
+                        self.load
+                    } else {
+                        start.coefficients(self.omega, self.r0)
+                    };
+                    (coeff.map(|k| k.map(|j| j[0])), mid.v_inf, Some(poly))
+                } else {
+                    // Held inputs: the load's own coefficients.
+                    (self.load.map(|k| k.map(|j| j[0])), self.inputs.v_inf, None)
+                };
+                aero.step(
+                    &mut self.x,
+                    ti,
+                    hs,
+                    &held,
+                    poly.as_ref(),
+                    v_inf,
+                    self.omega,
+                    self.inputs.azimuth,
+                );
+            }
         } else {
             self.prepare(h);
             let [_, z1, z2, z3, z4] = self.z(t);
@@ -904,6 +967,7 @@ impl Response {
                 age: 0,
             }
         };
+        Ok(())
     }
 
     /// The time derivatives n = 0 … MAX_ORDER + 2 of zⱼ(t) for the forced components

@@ -212,7 +212,7 @@ pub(super) fn variables(t: &mut Table) {
     t.real(
         "solver.tolerance",
         "1",
-        "forward flight: relative local error accepted per sub-step (step doubling of Lawson's RK4)",
+        "relative local error accepted per sub-step: forward flight (step doubling of Lawson's RK4) and the hover stepping with aero.damping under a gust (step doubling of the exponential midpoint rule)",
         |p| p.flight.tolerance,
         |p, v| p.flight.tolerance = v,
     );
