@@ -14,6 +14,9 @@ pub mod rotor;
 pub mod strip;
 pub mod trim;
 
+#[cfg(test)]
+mod step_failure_tests;
+
 pub use response::{FlightOutputs, FlightResponse, FlightSetup, InflowModel, PROBES};
 pub use strip::{Polar, SectionLoads, Strip};
 

@@ -50,7 +50,8 @@ use super::frames::{Triad, mirror_axial, mirror_polar};
 use super::inflow::glauert;
 use super::strip::Strip;
 use crate::model::{Input, Inputs};
-use crate::numeric::lawson::Lawson4;
+use crate::numeric::lawson::{Lawson4, NonFinite};
+use crate::numeric::short;
 use crate::response::{Functionals, ResponseError, Sums, natural_frequencies};
 use crate::structure::fem::{FeModel, Field, Modes};
 use nalgebra::{DVector, Vector3};
@@ -64,6 +65,41 @@ pub(crate) const MAX_AZIMUTH_STEP: f64 = 5.0 * std::f64::consts::PI / 180.0;
 
 /// Most sub-steps of one communication step before the step is refused.
 pub(crate) const MAX_SUBSTEPS: usize = 1 << 14;
+
+/// What the first non-finite value of a Lawson advance is, in the model's words, with its
+/// value and time: the stepped vector holds `blades` blades' (qᵢ, q̇ᵢ) pairs of `n` modes
+/// each, then the Pitt–Peters inflow states; the forcing, the blades' `n` modal forces each,
+/// then the inflow states' rates.
+pub(crate) fn non_finite_message(nf: &NonFinite, n: usize, blades: usize) -> String {
+    let per = if nf.in_force { n } else { 2 * n };
+    let (b, i) = (nf.index / per.max(1), nf.index % per.max(1));
+    let blade = if blades > 1 {
+        format!("blade {} ", b + 1)
+    } else {
+        String::new()
+    };
+    let what = if b >= blades {
+        let k = nf.index - blades * per + 1;
+        if nf.in_force {
+            format!("the rate of the inflow state inflow.state[{k}]")
+        } else {
+            format!("the inflow state inflow.state[{k}]")
+        }
+    } else if nf.in_force {
+        format!("the modal force on {blade}mode {}", i + 1)
+    } else if i % 2 == 0 {
+        format!("the modal coordinate q of {blade}mode {}", i / 2 + 1)
+    } else {
+        format!("the modal velocity q̇ of {blade}mode {}", i / 2 + 1)
+    };
+    format!(
+        "{what} is {} at t = {} s: the state or the loads are no longer finite (the \
+         response diverges, or the inputs drive the loads past the range of double \
+         precision)",
+        short(nf.value),
+        short(nf.time)
+    )
+}
 
 /// The inflow model.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -643,20 +679,30 @@ impl FlightResponse {
                 let at = inputs.advanced(&rates, tau - t);
                 this.forces(tau, y, &at, f, None);
             };
-            let err = stepper.advance_checked(t, h, n, &mut y, &mut force);
+            let result = stepper.advance_checked(t, h, n, &mut y, &mut force);
             self.stepper = stepper;
-            let finite = y.iter().all(|v| v.is_finite());
-            if finite && err <= self.setup.tolerance {
+            let err = result.map_err(|nf| {
+                ResponseError(format!(
+                    "the forward-flight step from t = {} s over {} s stopped: {}",
+                    short(t),
+                    short(h),
+                    non_finite_message(&nf, self.n, 1)
+                ))
+            })?;
+            if err <= self.setup.tolerance {
                 self.y = y;
                 self.last_error = err;
                 return Ok(());
             }
-            if n >= MAX_SUBSTEPS || !finite {
+            if n >= MAX_SUBSTEPS {
                 return Err(ResponseError(format!(
-                    "the forward-flight step from t = {t} s over {h} s did not meet \
-                     solver.tolerance = {} with {n} sub-steps (estimated error {err:.3e}): \
+                    "the forward-flight step from t = {} s over {} s did not meet \
+                     solver.tolerance = {} with {n} sub-steps (estimated error {}): \
                      the loads change faster than the integrator resolves",
-                    self.setup.tolerance
+                    short(t),
+                    short(h),
+                    short(self.setup.tolerance),
+                    short(err)
                 )));
             }
             n *= 2;

@@ -12,9 +12,10 @@
 
 use super::FlightResponse;
 use super::pitt_peters::{Condition, rate};
-use super::response::{Integrals, MAX_AZIMUTH_STEP, MAX_SUBSTEPS};
+use super::response::{Integrals, MAX_AZIMUTH_STEP, MAX_SUBSTEPS, non_finite_message};
 use crate::model::{Input, Inputs};
 use crate::numeric::lawson::Lawson4;
+use crate::numeric::short;
 use crate::response::ResponseError;
 use std::f64::consts::PI;
 
@@ -201,15 +202,28 @@ impl DynamicInflow {
                 let at = inputs.advanced(&rates, tau - t);
                 Self::derivative(blades_ref, tau, y, &at, f, &mut ints, &mut psi);
             };
-            let err = stepper.advance_checked(t, h, n, &mut y, &mut force);
-            let finite = y.iter().all(|v| v.is_finite());
-            if finite && err <= tolerance {
+            let err = match stepper.advance_checked(t, h, n, &mut y, &mut force) {
+                Ok(err) => err,
+                Err(nf) => {
+                    break Err(ResponseError(format!(
+                        "the rotor step from t = {} s over {} s stopped: {}",
+                        short(t),
+                        short(h),
+                        non_finite_message(&nf, blades[0].n_modes(), nb)
+                    )));
+                }
+            };
+            if err <= tolerance {
                 break Ok((y, err));
             }
-            if n >= MAX_SUBSTEPS || !finite {
+            if n >= MAX_SUBSTEPS {
                 break Err(ResponseError(format!(
-                    "the rotor step from t = {t} s over {h} s did not meet solver.tolerance = \
-                     {tolerance} with {n} sub-steps (estimated error {err:.3e})"
+                    "the rotor step from t = {} s over {} s did not meet solver.tolerance = \
+                     {} with {n} sub-steps (estimated error {})",
+                    short(t),
+                    short(h),
+                    short(tolerance),
+                    short(err)
                 )));
             }
             n *= 2;

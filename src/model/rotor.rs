@@ -96,7 +96,8 @@ impl Model {
                 for (b, s) in self.blades.iter_mut().zip(saved).take(k) {
                     b.set_state(s);
                 }
-                return Err(e);
+                // Which blade of the rotor (each steps on its own here).
+                return Err(ResponseError(format!("blade {}: {}", k + 1, e.0)));
             }
         }
         Ok(())

@@ -37,6 +37,26 @@ pub fn propagator(w: f64, zeta: f64, tau: f64) -> [f64; 4] {
     ]
 }
 
+/// Where a value stopped being finite while stepping ([`Lawson4::advance_checked`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NonFinite {
+    /// In the forcing (`force`'s output: a modal force, or a plain component's derivative)
+    /// or in the state y after a sub-step.
+    pub in_force: bool,
+    /// The component: of `force`'s output (modal forces, then the plain components) or of y
+    /// (interleaved pairs (qᵢ, q̇ᵢ), then the plain components).
+    pub index: usize,
+    /// The value found (NaN or ±∞).
+    pub value: f64,
+    /// The time it was found at: the forcing's evaluation time, or the end of the sub-step.
+    pub time: f64,
+}
+
+/// The first non-finite entry of `v`, as (index, value).
+fn first_non_finite(v: &[f64]) -> Option<(usize, f64)> {
+    v.iter().position(|x| !x.is_finite()).map(|i| (i, v[i]))
+}
+
 /// The Lawson RK4 stepper of a set of oscillators, with its propagators cached per step size.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Lawson4 {
@@ -206,7 +226,10 @@ impl Lawson4 {
 
     /// Advance over `h` in `n` equal sub-steps, each checked by step doubling; returns the
     /// largest local error estimate relative to `‖y‖∞` (the accepted result is the pair of
-    /// half steps).
+    /// half steps). Every forcing evaluation and every sub-step's result is checked for
+    /// finite values: the first NaN or infinity met ends the advance with where and when it
+    /// appeared (`y` is then not a result; an estimate of a non-finite state would be none:
+    /// NaN compares false and drops out of a maximum).
     pub fn advance_checked(
         &mut self,
         t: f64,
@@ -214,16 +237,41 @@ impl Lawson4 {
         n: usize,
         y: &mut [f64],
         force: &mut impl FnMut(f64, &[f64], &mut [f64]),
-    ) -> f64 {
+    ) -> Result<f64, NonFinite> {
         let hs = h / n as f64;
         let mut worst: f64 = 0.0;
         let mut full = vec![0.0; y.len()];
+        let bad: std::cell::Cell<Option<NonFinite>> = std::cell::Cell::new(None);
+        let mut checked = |tau: f64, y: &[f64], f: &mut [f64]| {
+            force(tau, y, f);
+            if bad.get().is_none()
+                && let Some((index, value)) = first_non_finite(f)
+            {
+                bad.set(Some(NonFinite {
+                    in_force: true,
+                    index,
+                    value,
+                    time: tau,
+                }));
+            }
+        };
         for k in 0..n {
             let tk = t + k as f64 * hs;
             full.copy_from_slice(y);
-            self.step(tk, hs, &mut full, force);
-            self.step(tk, 0.5 * hs, y, force);
-            self.step(tk + 0.5 * hs, 0.5 * hs, y, force);
+            self.step(tk, hs, &mut full, &mut checked);
+            self.step(tk, 0.5 * hs, y, &mut checked);
+            self.step(tk + 0.5 * hs, 0.5 * hs, y, &mut checked);
+            if let Some(b) = bad.get() {
+                return Err(b);
+            }
+            if let Some((index, value)) = first_non_finite(y).or_else(|| first_non_finite(&full)) {
+                return Err(NonFinite {
+                    in_force: false,
+                    index,
+                    value,
+                    time: tk + hs,
+                });
+            }
             let scale = y.iter().fold(0.0f64, |a, v| a.max(v.abs()));
             let diff = y
                 .iter()
@@ -239,7 +287,7 @@ impl Lawson4 {
             };
             worst = worst.max(rel);
         }
-        worst
+        Ok(worst)
     }
 }
 
@@ -305,7 +353,9 @@ mod tests {
             |t: f64| (-zeta * w * t).exp() * ((wd * t).cos() + zeta * w / wd * (wd * t).sin());
         let mut l = Lawson4::new(vec![w], 0.0);
         let mut y = vec![1.0, 0.0];
-        let est = l.advance_checked(0.0, 1.0, 10, &mut y, &mut |_, y, f| f[0] = -c * y[1]);
+        let est = l
+            .advance_checked(0.0, 1.0, 10, &mut y, &mut |_, y, f| f[0] = -c * y[1])
+            .expect("finite");
         let err = (y[0] - exact(1.0)).abs();
         assert!(err < 1e-5, "{err}");
         assert!(est > 0.0 && est < 1e-4, "{est}");

@@ -62,3 +62,19 @@ pub(crate) fn require(name: &str, value: f64, ok: bool, what: &str) -> Result<()
         Err(format!("{name} = {value}: {what}"))
     }
 }
+
+/// `v` in short scientific form for messages: at most six significant digits, trailing
+/// zeros dropped (`3e-1`, `1.23457e8`, `0`, `NaN`, `inf`), never the 17 of a full `{:e}`.
+pub(crate) fn short(v: f64) -> String {
+    if !v.is_finite() || v == 0.0 {
+        return format!("{v}");
+    }
+    let s = format!("{v:.5e}");
+    match s.split_once('e') {
+        Some((mantissa, exp)) if mantissa.contains('.') => {
+            let m = mantissa.trim_end_matches('0').trim_end_matches('.');
+            format!("{m}e{exp}")
+        }
+        _ => s,
+    }
+}

@@ -39,6 +39,7 @@
 //! The quasi-static residual of the truncated modes is not damped (it carries no velocity).
 
 use super::GAUSS5;
+use crate::numeric::short;
 use crate::structure::fem::FeModel;
 use nalgebra::{DMatrix, DVector, SVector};
 
@@ -247,8 +248,10 @@ impl AeroDamping {
             }
             if !est.is_finite() || n >= MAX_SUBSTEPS {
                 return Err(format!(
-                    "the error estimate {est:.3e} of {n} sub-steps still exceeds \
-                     solver.tolerance = {tolerance:e} (at most {MAX_SUBSTEPS} sub-steps)"
+                    "the error estimate {} of {n} sub-steps still exceeds solver.tolerance \
+                     = {} (at most {MAX_SUBSTEPS} sub-steps)",
+                    short(est),
+                    short(tolerance)
                 ));
             }
             // Aim 10 % below the tolerance, at least one more sub-step.

@@ -43,7 +43,7 @@ mod functionals;
 #[cfg(test)]
 mod step_size_tests;
 
-use crate::numeric::{modal_map, modal_step};
+use crate::numeric::{modal_map, modal_step, short};
 use crate::structure::fem::{FeModel, Modes};
 use aero_damping::AeroDamping;
 pub(crate) use functionals::{Functionals, Sums};
@@ -892,9 +892,12 @@ impl Response {
                 )
                 .map_err(|e| {
                     ResponseError(format!(
-                        "the damped hover step (aero.damping) from t = {t:e} s over {h:e} s \
-                         at V∞ up to {v_peak:e} m/s: {e}; take shorter communication steps \
-                         or a larger solver.tolerance"
+                        "the damped hover step (aero.damping) from t = {} s over {} s at V∞ \
+                         up to {} m/s: {e}; take shorter communication steps or a larger \
+                         solver.tolerance",
+                        short(t),
+                        short(h),
+                        short(v_peak)
                     ))
                 })?;
             let hs = if n == 1 { h } else { h / n as f64 };
