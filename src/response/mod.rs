@@ -869,77 +869,8 @@ impl Response {
     /// that the result does not depend on the host's step beyond the tolerance. Refused,
     /// nothing moved, when more than the most sub-steps would be needed.
     pub fn step(&mut self, t: f64, h: f64) -> Result<(), ResponseError> {
-        let interpolated = self.interpolated();
-        if let Some(aero) = self.aero.as_mut() {
-            // The gust's largest amplitude on the step (V∞ is linear over it), rounded up to
-            // a quarter power of two so that a gust moving along its rate keeps its
-            // sub-step count for many steps (the estimate grows with it: conservative).
-            let v_end = self.inputs.v_inf + self.inputs.rates[1] * h;
-            let v_peak = self.inputs.v_inf.abs().max(v_end.abs());
-            let v_bound = if v_peak > 0.0 {
-                ((4.0 * v_peak.log2()).ceil() / 4.0).exp2()
-            } else {
-                0.0
-            };
-            let n = aero
-                .substeps(
-                    h,
-                    v_bound,
-                    &self.w,
-                    self.damping,
-                    self.omega,
-                    self.tolerance,
-                )
-                .map_err(|e| {
-                    ResponseError(format!(
-                        "the damped hover step (aero.damping) from t = {} s over {} s at V∞ \
-                         up to {} m/s: {e}; take shorter communication steps or a larger \
-                         solver.tolerance",
-                        short(t),
-                        short(h),
-                        short(v_peak)
-                    ))
-                })?;
-            let hs = if n == 1 { h } else { h / n as f64 };
-            aero.prepare(hs, &self.w, self.damping, self.omega, &self.modal_load);
-            if interpolated {
-                aero.prepare_polynomial(&self.w, self.damping, self.omega, &self.modal_load);
-            }
-            for i in 0..n {
-                // Sub-step i starts at tᵢ = t + i·hs with the inputs moved along their rates
-                // to there (the load's polynomials restart at each sub-step).
-                let (ti, start) = if i == 0 {
-                    (t, self.inputs)
-                } else {
-                    (t + i as f64 * hs, self.inputs.advanced(i as f64 * hs))
-                };
-                // Interpolated inputs: the exact polynomial forcing for the constant damping,
-                // and the coefficients at the sub-step's midpoint for the periodic part's
-                // terms.
-                let (held, v_inf, poly) = if interpolated {
-                    let mid = start.advanced(hs / 2.0);
-                    let coeff = mid.coefficients(self.omega, self.r0);
-                    let poly = if i == 0 {
-                        self.load
-                    } else {
-                        start.coefficients(self.omega, self.r0)
-                    };
-                    (coeff.map(|k| k.map(|j| j[0])), mid.v_inf, Some(poly))
-                } else {
-                    // Held inputs: the load's own coefficients.
-                    (self.load.map(|k| k.map(|j| j[0])), self.inputs.v_inf, None)
-                };
-                aero.step(
-                    &mut self.x,
-                    ti,
-                    hs,
-                    &held,
-                    poly.as_ref(),
-                    v_inf,
-                    self.omega,
-                    self.inputs.azimuth,
-                );
-            }
+        if self.aero.is_some() {
+            self.step_damped(t, h)?;
         } else {
             self.prepare(h);
             let [_, z1, z2, z3, z4] = self.z(t);
@@ -970,6 +901,86 @@ impl Response {
                 age: 0,
             }
         };
+        Ok(())
+    }
+
+    /// [`Response::step`] with the aerodynamic damping: the sub-steps and their propagators
+    /// (kept out of line: the exact stepping's path stays as short as it was).
+    #[inline(never)]
+    fn step_damped(&mut self, t: f64, h: f64) -> Result<(), ResponseError> {
+        let interpolated = self.interpolated();
+        let Some(aero) = self.aero.as_mut() else {
+            return Ok(());
+        };
+        // The gust's largest amplitude on the step (V∞ is linear over it), rounded up to
+        // a quarter power of two so that a gust moving along its rate keeps its
+        // sub-step count for many steps (the estimate grows with it: conservative).
+        let v_end = self.inputs.v_inf + self.inputs.rates[1] * h;
+        let v_peak = self.inputs.v_inf.abs().max(v_end.abs());
+        let v_bound = if v_peak > 0.0 {
+            ((4.0 * v_peak.log2()).ceil() / 4.0).exp2()
+        } else {
+            0.0
+        };
+        let n = aero
+            .substeps(
+                h,
+                v_bound,
+                &self.w,
+                self.damping,
+                self.omega,
+                self.tolerance,
+            )
+            .map_err(|e| {
+                ResponseError(format!(
+                    "the damped hover step (aero.damping) from t = {} s over {} s at V∞ \
+                     up to {} m/s: {e}; take shorter communication steps or a larger \
+                     solver.tolerance",
+                    short(t),
+                    short(h),
+                    short(v_peak)
+                ))
+            })?;
+        let hs = if n == 1 { h } else { h / n as f64 };
+        aero.prepare(hs, &self.w, self.damping, self.omega, &self.modal_load);
+        if interpolated {
+            aero.prepare_polynomial(&self.w, self.damping, self.omega, &self.modal_load);
+        }
+        for i in 0..n {
+            // Sub-step i starts at tᵢ = t + i·hs with the inputs moved along their rates
+            // to there (the load's polynomials restart at each sub-step).
+            let (ti, start) = if i == 0 {
+                (t, self.inputs)
+            } else {
+                (t + i as f64 * hs, self.inputs.advanced(i as f64 * hs))
+            };
+            // Interpolated inputs: the exact polynomial forcing for the constant damping,
+            // and the coefficients at the sub-step's midpoint for the periodic part's
+            // terms.
+            let (held, v_inf, poly) = if interpolated {
+                let mid = start.advanced(hs / 2.0);
+                let coeff = mid.coefficients(self.omega, self.r0);
+                let poly = if i == 0 {
+                    self.load
+                } else {
+                    start.coefficients(self.omega, self.r0)
+                };
+                (coeff.map(|k| k.map(|j| j[0])), mid.v_inf, Some(poly))
+            } else {
+                // Held inputs: the load's own coefficients.
+                (self.load.map(|k| k.map(|j| j[0])), self.inputs.v_inf, None)
+            };
+            aero.step(
+                &mut self.x,
+                ti,
+                hs,
+                &held,
+                poly.as_ref(),
+                v_inf,
+                self.omega,
+                self.inputs.azimuth,
+            );
+        }
         Ok(())
     }
 
