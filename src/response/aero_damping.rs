@@ -72,8 +72,8 @@ pub struct AeroDamping {
     /// Scratch state (no allocation per step).
     x: DVector<f64>,
     xn: DVector<f64>,
-    /// The last sub-step count chosen: (communication step, gust bound, count).
-    split: (f64, f64, usize),
+    /// The last sub-step count chosen: (communication step, gust bound, tolerance, count).
+    split: (f64, f64, f64, usize),
 }
 
 /// Phases ψ at which the sub-step's error estimate is evaluated (its largest value counts):
@@ -137,7 +137,7 @@ impl AeroDamping {
             gp: Vec::new(),
             x: DVector::zeros(2 * n),
             xn: DVector::zeros(2 * n),
-            split: (f64::NAN, f64::NAN, 1),
+            split: (f64::NAN, f64::NAN, f64::NAN, 1),
         }
     }
 
@@ -220,7 +220,8 @@ impl AeroDamping {
     /// The number of equal sub-steps of the communication step `h` whose error estimate
     /// ([`AeroDamping::error_estimate`]) at gust amplitudes up to `v` meets `tolerance`: one
     /// when `v` = 0 (the stepping is exact), else grown by the cube root of the estimate's
-    /// excess (the local error is O(h³)) until it meets it. Remembered for the last (h, v):
+    /// excess (the local error is O(h³)) until it meets it. Remembered for the last (h, v,
+    /// tolerance):
     /// a constant host step and gust cost one choice. A function of (h, v) and the model
     /// alone, never of the state, so that a restored FMU state repeats the run to the bit.
     #[allow(clippy::too_many_arguments)]
@@ -234,10 +235,11 @@ impl AeroDamping {
         tolerance: f64,
     ) -> Result<usize, String> {
         if v == 0.0 {
+            self.split = (h, v, tolerance, 1);
             return Ok(1);
         }
-        let (ch, cv, cn) = self.split;
-        if cv == v && (h - ch).abs() <= 1e-12 * h.abs() {
+        let (ch, cv, ct, cn) = self.split;
+        if cv == v && ct == tolerance && (h - ch).abs() <= 1e-12 * h.abs() {
             return Ok(cn);
         }
         let mut n = 1usize;
@@ -260,14 +262,14 @@ impl AeroDamping {
                 .max(n + 1)
                 .min(MAX_SUBSTEPS);
         }
-        self.split = (h, v, n);
+        self.split = (h, v, tolerance, n);
         Ok(n)
     }
 
     /// The sub-step count of the last communication step (one when exact).
     #[cfg(test)]
     pub(super) fn last_substeps(&self) -> usize {
-        self.split.2
+        self.split.3
     }
 
     /// Build the propagators for step `h` (when `h` changes).

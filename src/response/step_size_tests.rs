@@ -236,3 +236,32 @@ fn the_estimate_bounds_the_local_error() {
         }
     }
 }
+
+/// A step that would need more than the most sub-steps is refused with an error naming the
+/// step, the gust and `solver.tolerance`, in short numbers, and nothing moves: the model
+/// steps on at a shorter step afterwards.
+#[test]
+fn a_step_past_the_most_sub_steps_is_refused() {
+    let mut params = Parameters {
+        aero_damping: true,
+        ..Parameters::default()
+    };
+    params.flight.tolerance = 1e-7;
+    let mut m = Model::new(params, Inputs::paper(0.0, 300.0, 0.0), 0.0).expect("the model");
+    let before: Vec<f64> = (0..N_STATES).map(|s| m.state_value(s)).collect();
+    let e = m.step(1.0).expect_err("too many sub-steps").to_string();
+    println!("{e}");
+    for part in [
+        "aero.damping",
+        "over 1e0 s",
+        "3e2 m/s",
+        "solver.tolerance = 1e-7",
+    ] {
+        assert!(e.contains(part), "{part:?} in {e}");
+    }
+    assert_eq!(m.time(), 0.0);
+    let after: Vec<f64> = (0..N_STATES).map(|s| m.state_value(s)).collect();
+    assert_eq!(before, after);
+    m.step(1e-3).expect("a shorter step");
+    assert!(m.outputs().tip_theta_dot.is_finite());
+}
