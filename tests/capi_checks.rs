@@ -43,7 +43,7 @@ fn values_invalid_by_themselves_are_refused_at_set_time() {
         ("blade.length", -1.0, "blade.length = -1"),
         ("blade.length", 0.0, "blade.length = 0"),
         ("blade.chord", f64::NAN, "blade.chord = NaN"),
-        ("shell.E1", -45e9, "shell.E1 = -45000000000"),
+        ("shell.E1", -45e9, "shell.E1 = -4.5e10: "),
         ("core.nu", 0.7, "core.nu = 0.7"),
         ("damping.ratio", 1.5, "damping.ratio = 1.5"),
         ("section.direct.EI", 0.0, "section.direct.EI = 0"),

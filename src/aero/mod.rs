@@ -12,6 +12,7 @@
 //! exact in closed form. Ours, beyond the paper: the root offset r₀ in u_t (Eq. 23 has Ωx), and
 //! `inflow_delta` δu for a host's own inflow model.
 
+use crate::numeric::short::Short;
 use std::fmt;
 
 pub mod table;
@@ -94,15 +95,19 @@ impl BladeElement {
         let mean_u1 = omega * i1;
         if k * mean_u2 <= 0.0 || !mean_u2.is_finite() {
             return Err(AeroError(format!(
-                "aero.lift_target = {target}: unreachable, the blade has no dynamic pressure (rotor.omega = {omega}); {FIXED_ADVICE}"
+                "aero.lift_target = {}: unreachable, the blade has no dynamic pressure (rotor.omega = {}); {FIXED_ADVICE}",
+                Short(target),
+                Short(omega)
             )));
         }
         let alpha = (target / k + u_p * mean_u1) / mean_u2;
         if !alpha.is_finite() || alpha.abs() > MAX_TRIM_PITCH {
             return Err(AeroError(format!(
-                "aero.lift_target = {target}: unreachable, trim needs a pitch of {:.3} rad ({:.1} deg), beyond the {MAX_TRIM_PITCH} rad range of linear unstalled lift (Eq. 21) at rotor.omega = {omega}; {FIXED_ADVICE}",
-                alpha,
-                alpha.to_degrees()
+                "aero.lift_target = {}: unreachable, trim needs a pitch of {} rad ({} deg), beyond the {MAX_TRIM_PITCH} rad range of linear unstalled lift (Eq. 21) at rotor.omega = {}; {FIXED_ADVICE}",
+                Short(target),
+                Short(alpha),
+                Short(alpha.to_degrees()),
+                Short(omega)
             )));
         }
         Ok(alpha)
@@ -188,7 +193,7 @@ mod tests {
     fn unreachable_target_is_named() {
         let be = bo105();
         let e = be.trim_pitch(1e6, 11.48, 44.5, 0.5).unwrap_err();
-        assert!(e.0.starts_with("aero.lift_target = 1000000"), "{}", e.0);
+        assert!(e.0.starts_with("aero.lift_target = 1e6: "), "{}", e.0);
         assert!(be.trim_pitch(400.0, 11.48, 0.0, 0.0).is_err());
     }
 }

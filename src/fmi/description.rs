@@ -232,17 +232,23 @@ struct TypeAttrs {
 }
 
 /// The ranges the model enforces at run time, declared as min/max (FMI 2.0 section 2.2.7;
-/// both inclusive there): from the same constants the checks use. Where the model's bound
-/// is strict (a positive length, a damping ratio below 1) the declared one is the closed
-/// bound next to it (0, resp. the largest double below 1), and the run-time check is the
-/// stricter; `tests/python/test_conformance.py` sets a value beyond each declared bound.
+/// both inclusive there): from the same constants the checks use, so that every declared
+/// bound is itself accepted. Where the model's bound is strict (a positive length, a damping
+/// ratio below 1) the declared one is the nearest value inside it (the smallest normal double
+/// [`crate::model::POSITIVE_MIN`], resp. the largest double below 1);
+/// `tests/python/test_conformance.py` sets each declared bound and a value just beyond it.
 pub fn declared_range(name: &str) -> (Option<f64>, Option<f64>) {
     use crate::aero::MAX_TRIM_PITCH as P;
     use crate::model::MAX_AIR_SPEED as V;
     let below_one = f64::from_bits(1f64.to_bits() - 1);
+    let positive = Some(crate::model::POSITIVE_MIN);
     match name {
-        "blade.length" | "blade.root_offset" | "rotor.omega" | "aero.rho" | "aero.lift_slope"
-        | "aero.gross_weight" | "aero.disk_area" => (Some(0.0), None),
+        "blade.length"
+        | "aero.rho"
+        | "aero.lift_slope"
+        | "aero.disk_area"
+        | "aero.speed_of_sound" => (positive, None),
+        "blade.root_offset" | "rotor.omega" | "aero.gross_weight" => (Some(0.0), None),
         "rotor.pitch_base" | "rotor.collective" => (Some(-P), Some(P)),
         "aero.V_inf" | "aero.inflow_delta" => (Some(-V), Some(V)),
         "damping.ratio" => (Some(0.0), Some(below_one)),
@@ -256,14 +262,15 @@ pub fn declared_range(name: &str) -> (Option<f64>, Option<f64>) {
         }
         "solver.elements" => (Some(1.0), Some(crate::structure::fem::MAX_ELEMENTS as f64)),
         "solver.modes" => (Some(1.0), Some(variables::MAX_MODES as f64)),
-        "hinge.offset"
-        | "hinge.flap_stiffness"
-        | "hinge.lag_stiffness"
-        | "hinge.lag_damping"
-        | "aero.speed_of_sound" => (Some(0.0), None),
+        "hinge.offset" | "hinge.flap_stiffness" | "hinge.lag_stiffness" | "hinge.lag_damping" => {
+            (Some(0.0), None)
+        }
         "blade.twist" => (Some(-1.0), Some(1.0)),
         "aero.drag_coefficient" => (Some(0.0), Some(2.0)),
-        "solver.tolerance" => (Some(0.0), Some(1e-2)),
+        "solver.tolerance" => {
+            let (min, max) = crate::model::flight::TOLERANCE_RANGE;
+            (Some(min), Some(max))
+        }
         "rotor.blades" => (Some(1.0), Some(crate::model::flight::MAX_BLADES as f64)),
         "trim.thrust_target" => (
             Some(-crate::model::flight::MAX_THRUST_TARGET),

@@ -16,6 +16,7 @@ use crate::fmi::description;
 use crate::fmi::state::Snapshot;
 use crate::model::variables::{self, Access, BaseType, Causality, OutputGet, Variability};
 use crate::model::{Known, Model, Outputs, Parameters};
+use crate::numeric::short::{Exact, Short};
 
 mod co_simulation;
 mod model_exchange;
@@ -418,7 +419,8 @@ impl Instance {
         }
         if start_time.abs() > MAX_TIME {
             return self.error(&format!(
-                "{F}: startTime = {start_time} must lie within ±{MAX_TIME:e} s"
+                "{F}: startTime = {} must lie within ±{MAX_TIME:e} s",
+                Exact(start_time)
             ));
         }
         if let Some(stop) = stop_time
@@ -816,7 +818,7 @@ impl Instance {
                     self.log(
                         Status::Ok,
                         "logEvents",
-                        &format!("{} changed to {value}", v.name),
+                        &format!("{} changed to {}", v.name, Short(value)),
                     );
                 }
                 Access::Real(_, set) => {

@@ -9,6 +9,7 @@
 
 use super::{Input, Inputs, ModelError, Parameters, check};
 use crate::flight::{FlightSetup, InflowModel, Strip};
+use crate::numeric::short::Short;
 
 /// `aero.model` (INTERFACE.md numbering, from 1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -119,6 +120,12 @@ pub const DEFAULT_THRUST_TARGET: f64 = super::parameters::DEFAULT_GROSS_WEIGHT;
 /// Largest |`trim.thrust_target`|, N (ours: 100 times the default, past any helicopter).
 pub const MAX_THRUST_TARGET: f64 = 100.0 * DEFAULT_THRUST_TARGET;
 
+/// The range of `solver.tolerance`, both ends accepted (ours). A relative local error of
+/// 1e-12 is about 4500 units in the last place of the state: below it the step-doubling
+/// difference of a sub-step is more and more the rounding of its own stage sums, and the step
+/// control would halve without end; above 1e-2 the estimate is no longer a local error.
+pub const TOLERANCE_RANGE: (f64, f64) = (1e-12, 1e-2);
+
 impl Default for FlightParameters {
     fn default() -> Self {
         FlightParameters {
@@ -178,14 +185,14 @@ impl FlightParameters {
         check(
             "aero.speed_of_sound",
             self.speed_of_sound,
-            self.speed_of_sound > 0.0,
-            "must be positive",
+            self.speed_of_sound >= super::POSITIVE_MIN,
+            super::POSITIVE,
         )?;
         check(
             "solver.tolerance",
             self.tolerance,
-            self.tolerance > 0.0 && self.tolerance <= 1e-2,
-            "must lie in (0, 0.01]",
+            (TOLERANCE_RANGE.0..=TOLERANCE_RANGE.1).contains(&self.tolerance),
+            "must lie in [1e-12, 0.01]",
         )?;
         check(
             "trim.thrust_target",
@@ -322,10 +329,14 @@ pub fn check_advance_ratio(params: &Parameters, inputs: &Inputs) -> Result<(), M
     let mu = vip / (params.omega * radius);
     if mu.is_nan() || mu > 1.0 {
         return Err(ModelError(format!(
-            "hub.velocity = ({vx}, {vy}, ..) m/s: advance ratio mu = {mu:.3} at rotor.omega = {} \
-             rad/s and radius {radius} m passes 1 (reverse flow beyond the hub on the \
+            "hub.velocity = ({}, {}, ..) m/s: advance ratio mu = {} at rotor.omega = {} \
+             rad/s and radius {} m passes 1 (reverse flow beyond the hub on the \
              retreating side; outside the quasi-steady strip theory)",
-            params.omega
+            Short(vx),
+            Short(vy),
+            Short(mu),
+            Short(params.omega),
+            Short(radius)
         )));
     }
     Ok(())

@@ -172,7 +172,7 @@ impl Model {
             return Err(ModelError(format!(
                 "samples = {samples}: an azimuth average needs a turning rotor (rotor.omega = \
                  {}); ask for one sample",
-                self.params.omega
+                crate::numeric::short::Short(self.params.omega)
             )));
         }
         let gets: Vec<variables::OutputGet> = OUTPUTS

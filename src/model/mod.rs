@@ -25,6 +25,7 @@ pub use states::{DynamicState, Slot};
 
 use crate::aero;
 use crate::blade::BladeFile;
+use crate::numeric::short::Short;
 use crate::response::RotorOutputs;
 use crate::response::{LoadInputs, Response, ResponseError};
 use crate::section::SectionProperties;
@@ -527,7 +528,7 @@ impl Model {
                 "{} = {}: rotor.inflow = pitt_peters computes the inflow; the inflow.nu \
                  inputs are for rotor.inflow = external",
                 i.info().name,
-                inputs[i]
+                Short(inputs[i])
             )));
         }
         match &self.blades[0] {
@@ -538,9 +539,10 @@ impl Model {
                 if let Some(i) = inputs.any_flight().or(moving) {
                     let (name, v) = (i.info().name, inputs[i]);
                     return Err(ModelError(format!(
-                        "{name} = {v}: the paper's hover model was chosen at initialization \
+                        "{name} = {}: the paper's hover model was chosen at initialization \
                          (every forward-flight input was zero then and aero.model = {}); set \
                          aero.model = blade_element for forward flight",
+                        Short(v),
                         if self.params.flight.model == AeroModel::Paper {
                             "paper"
                         } else {
@@ -822,6 +824,15 @@ impl Model {
 /// incompressible, so speeds past sound's at sea level (340 m/s) are outside the model; the
 /// bound also keeps V∞² and the load polynomials far from overflow.
 pub const MAX_AIR_SPEED: f64 = 340.0;
+
+/// The least value of a parameter that must be positive, declared as its min (FMI 2.0
+/// section 2.2.7: min is inclusive, so the declared bound is one the model accepts): the
+/// smallest normal double. Subnormal values, which carry too few digits to be a length or a
+/// density, are refused with zero and the negative ones.
+pub const POSITIVE_MIN: f64 = f64::MIN_POSITIVE;
+
+/// The message of a value below [`POSITIVE_MIN`].
+pub(crate) const POSITIVE: &str = "must be positive (at least 2.22507e-308, the declared min)";
 
 fn validate_inputs(inputs: &Inputs) -> Result<(), ModelError> {
     inputs.check().map_err(ModelError)

@@ -148,8 +148,8 @@ impl Parameters {
         check(
             "blade.length",
             self.length,
-            self.length > 0.0,
-            "must be positive",
+            self.length >= super::POSITIVE_MIN,
+            super::POSITIVE,
         )?;
         check(
             "blade.root_offset",
@@ -170,12 +170,17 @@ impl Parameters {
             aero::PITCH_RANGE,
         )?;
         check("rotor.azimuth", self.azimuth, true, "must be finite")?;
-        check("aero.rho", self.rho, self.rho > 0.0, "must be positive")?;
+        check(
+            "aero.rho",
+            self.rho,
+            self.rho >= super::POSITIVE_MIN,
+            super::POSITIVE,
+        )?;
         check(
             "aero.lift_slope",
             self.lift_slope,
-            self.lift_slope > 0.0,
-            "must be positive",
+            self.lift_slope >= super::POSITIVE_MIN,
+            super::POSITIVE,
         )?;
         check(
             "aero.moment_arm",
@@ -195,8 +200,8 @@ impl Parameters {
         check(
             "aero.disk_area",
             self.disk_area,
-            self.disk_area > 0.0,
-            "must be positive",
+            self.disk_area >= super::POSITIVE_MIN,
+            super::POSITIVE,
         )?;
         check("aero.lift_target", self.lift_target, true, "must be finite")?;
         check("init.w_slope", self.w_slope, true, "must be finite")?;

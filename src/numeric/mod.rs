@@ -14,7 +14,8 @@
 //! - [`modal_map`]: a linear map of the modal state (the outputs), AVX2 at run time;
 //! - [`modal_step`]: the exact step of uncoupled modal oscillators under harmonics, blocked
 //!   for SIMD with a run-time choice of AVX2;
-//! - [`newton`]: Newton–chord iteration with a difference Jacobian and a step bound.
+//! - [`newton`]: Newton–chord iteration with a difference Jacobian and a step bound;
+//! - [`short`]: the short form of a number in every message.
 
 pub(crate) mod band;
 pub(crate) mod band_lu;
@@ -28,6 +29,7 @@ pub(crate) mod lawson;
 pub(crate) mod modal_map;
 pub(crate) mod modal_step;
 pub(crate) mod newton;
+pub(crate) mod short;
 pub mod static_solve;
 pub(crate) mod tridiagonal;
 
@@ -59,6 +61,6 @@ pub(crate) fn require(name: &str, value: f64, ok: bool, what: &str) -> Result<()
     if value.is_finite() && ok {
         Ok(())
     } else {
-        Err(format!("{name} = {value}: {what}"))
+        Err(format!("{name} = {}: {what}", short::Short(value)))
     }
 }

@@ -31,6 +31,7 @@
 //! discretisation errors (≈1e-5 relative at 200 points per side).
 
 use super::polygon::{AreaProperties, polyline_length, signed_area};
+use crate::numeric::short::Short;
 use std::f64::consts::PI;
 use std::fmt;
 
@@ -99,7 +100,12 @@ pub struct OffsetError {
 
 impl fmt::Display for OffsetError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "inward offset of {} m: {}", self.distance, self.reason)
+        write!(
+            f,
+            "inward offset of {} m: {}",
+            Short(self.distance),
+            self.reason
+        )
     }
 }
 
@@ -731,8 +737,8 @@ impl Profile {
             Some((_, p)) => Ok(p),
             None => Err(fail(format!(
                 "the offset region collapses (the section's maximum half-thickness is \
-                 about {:.6} m)",
-                0.5 * self.max_thickness()
+                 about {} m)",
+                Short(0.5 * self.max_thickness())
             ))),
         }
     }

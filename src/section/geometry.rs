@@ -13,6 +13,7 @@
 use super::airfoil::{Naca, Profile};
 use super::polygon::{AreaProperties, clip_to_strip};
 use super::thin_wall::{self, ThinWallCell};
+use crate::numeric::short::Short;
 use std::f64::consts::PI;
 
 /// Everything the airfoil gives the section analysis.
@@ -72,8 +73,10 @@ impl AirfoilSection {
         let outer = Profile::naca(&naca, chord, points, false);
         let too_thick = |e: &dyn std::fmt::Display| {
             format!(
-                "shell.thickness = {thickness}: too thick for a {chord} m {airfoil} (maximum thickness {:.4} m): {e}",
-                outer.max_thickness()
+                "shell.thickness = {}: too thick for a {} m {airfoil} (maximum thickness {} m): {e}",
+                Short(thickness),
+                Short(chord),
+                Short(outer.max_thickness())
             )
         };
         let mid = outer

@@ -18,6 +18,7 @@
 //! with four plies"; the project's default `[45/-45]s` reproduces its Tables 5–6 (PAPER-NOTES.md
 //! item 1).
 
+use crate::numeric::short::Quoted;
 use nalgebra::Matrix3;
 use std::fmt;
 
@@ -73,7 +74,7 @@ pub struct LayupError {
 
 impl fmt::Display for LayupError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "shell.layup = \"{}\": {}", self.layup, self.reason)
+        write!(f, "shell.layup = {}: {}", Quoted(&self.layup), self.reason)
     }
 }
 

@@ -6,6 +6,7 @@ another call order, closed forms of the linear input ramps, finite differences o
 outputs, the FMI 2.0 text.
 """
 import math
+import re
 import random
 from ctypes import byref, c_double, c_int, c_uint
 
@@ -471,6 +472,40 @@ def _beyond_declared_ranges(lib):
 
 def test_values_beyond_declared_ranges_are_refused(lib):
     _beyond_declared_ranges(lib)
+
+
+@isolated
+def _at_declared_ranges(lib):
+    """FMI 2.0 section 2.2.7: min and max are inclusive. A value at a declared bound is
+    accepted by fmi2SetReal/fmi2SetInteger, and initialization does not refuse it as out of
+    its range (it may fail for what the value does to the model, in a message that names
+    another cause)."""
+    refused = []
+    for v in lib.md.modelVariables:
+        if v.causality not in ("parameter", "input"):
+            continue
+        for bound in (v.min, v.max):
+            if bound is None:
+                continue
+            with Instance(lib) as inst:
+                if v.type == "Integer":
+                    status = inst.set_integer(v.name, int(bound))
+                else:
+                    status = inst.set_real(v.name, float(bound))
+                if status != OK:
+                    refused.append((v.name, bound, "set"))
+                    continue
+                assert inst.setup() == OK and inst.enter_init() == OK
+                mark = inst.log.mark()
+                if inst.exit_init() != OK:
+                    text = inst.log.errors_since(mark)[-1][3]
+                    if re.search(re.escape(v.name) + r" = [^:]*: must", text):
+                        refused.append((v.name, bound, text))
+    assert not refused, refused
+
+
+def test_values_at_declared_ranges_are_accepted(lib):
+    _at_declared_ranges(lib)
 
 
 # ---- 15: Model Exchange states past solver.modes ---------------------------------------------

@@ -11,6 +11,7 @@ purpose.
 """
 import ctypes
 import math
+import re
 import struct
 from ctypes import byref, c_char, c_char_p, c_double, c_int, c_size_t, c_uint, c_void_p
 
@@ -36,6 +37,7 @@ def expect_error(inst, mark, status, *fragments):
     assert (name, st, category) == (inst.name, ERROR, "logStatusError"), errors[-1]
     for f in fragments:
         assert f in text, (f, text)
+    assert_short_numbers(text)
     return text
 
 
@@ -622,8 +624,7 @@ def test_out_of_range_value_fails_initialization_naming_it(lib, name):
         inst.enter_init()
         m = inst.log.mark()
         text = expect_error(inst, m, inst.exit_init(), "initialization failed", name)
-        shown = str(int(value)) if value == int(value) else repr(value)  # Rust's f64 Display
-        assert f"{name} = {shown}" in text, text
+        assert short_value_after(f"{name} = ", text) == pytest.approx(value, rel=5e-6), text
         inst.usable()  # fmi2Reset leads out of the error state, defaults again
 
 
@@ -646,7 +647,31 @@ def test_extreme_values_never_crash_or_produce_silent_garbage(lib):
                         st, v = inst.get_real(out)
                         assert st == OK and math.isfinite(v), (name, value, out, v)
                 else:
-                    expect_error(inst, m, s, "initialization failed")
+                    text = expect_error(inst, m, s, "initialization failed")
+                    assert_short_numbers(text)
+
+
+def short_value_after(prefix, text):
+    """The number `text` shows after `prefix`, checked to be in the short form of every
+    message: at most six significant digits, positional between 1e-4 and 1e6, with an
+    exponent outside (1e300 is `1e300`, not 301 characters)."""
+    assert prefix in text, (prefix, text)
+    shown = re.match(r"[-+0-9.eEinfNa]+", text.split(prefix, 1)[1]).group(0).rstrip(".")
+    digits = re.sub(r"e.*$", "", shown).lstrip("-").replace(".", "").lstrip("0")
+    assert len(digits) <= 6 and len(shown) <= 13, (shown, text)
+    value = float(shown)
+    if value != 0.0 and math.isfinite(value):
+        assert ("e" in shown) == (not 1e-4 <= abs(value) < 1e6), (shown, text)
+    return value
+
+
+def assert_short_numbers(text):
+    """No number in a message has more significant digits than a double needs to read back
+    (17; a value of 1e300 printed in full has 301), and no message is a wall of text. Text
+    the message quotes from the input ("[0_99999999999999999999]") is the user's own."""
+    for run in re.findall(r"\d+(?:\.\d+)?", re.sub(r'"[^"]*"', '""', text)):
+        assert len(run.replace(".", "").lstrip("0")) <= 17, (run, text)
+    assert len(text) <= 400, (len(text), text)
 
 
 @isolated
@@ -684,11 +709,13 @@ def test_malformed_layup_and_airfoil_strings(lib):
                 m = inst.log.mark()
                 text = expect_error(inst, m, inst.exit_init(), "initialization failed", name)
                 # The value is quoted back exactly: its '%' survived the printf format; a
-                # long one by a bounded prefix (the log line stays short, issue 16).
-                if len(value) < 200:
+                # long one by its first 60 characters and its length (the message stays
+                # short).
+                if len(value) <= 60:
                     assert f'"{value}"' in text, (value, text)
                 else:
-                    assert f'"{value[:100]}' in text and len(text) < 1200, (value, text)
+                    cut = f'"{value[:60]}…" ({len(value.encode())} bytes in all)'
+                    assert cut in text, (value, text)
                 inst.usable()
         for value in good:
             with Instance(lib) as inst:

@@ -29,6 +29,7 @@
 
 use super::text::{Src, Tok, c81_values, check_alpha, check_mach, lines};
 use super::{AirfoilTable, Coefficient, Curve, Format, Surface, TableError};
+use crate::numeric::short::Short;
 
 /// The header's count names, in order.
 const COUNTS: [&str; 6] = ["NML", "NAL", "NMD", "NAD", "NMM", "NAM"];
@@ -248,7 +249,7 @@ fn block(
         };
         take(vals.collect(), &mut got)?;
         while got < n_mach {
-            let line = cur.line(src, &format!("the rest of {what} (alpha = {a})"))?;
+            let line = cur.line(src, &format!("the rest of {what} (alpha = {})", Short(a)))?;
             continuation(src, line, || {
                 format!(
                     "the {blk} block's row alpha = {a} (line {n}) has {got} of {nm} = {n_mach} \

@@ -9,6 +9,7 @@
 
 use super::text::{Src, Tok, check_alpha, check_mach, lines, number, split};
 use super::{AirfoilTable, Coefficient, Curve, Format, Surface, TableError};
+use crate::numeric::short::Short;
 
 const NAMES: [&str; 5] = ["alpha_deg", "cl", "cd", "cm", "mach"];
 
@@ -68,7 +69,7 @@ pub(super) fn parse(text: &str, source: &str) -> Result<AirfoilTable, TableError
             });
             prev_alpha = None;
         }
-        check_alpha(src, &at, a, prev_alpha, &format!("mach = {mach}"))?;
+        check_alpha(src, &at, a, prev_alpha, &format!("mach = {}", Short(mach)))?;
         prev_alpha = Some((a, n));
         if let Some(b) = blocks.last_mut() {
             b.alpha.push(a.to_radians());
@@ -162,7 +163,7 @@ fn too_few(src: Src, b: &Block) -> Result<(), TableError> {
             format!(
                 "too few rows: the block mach = {} has {} row; a curve needs at least 2 angles \
                  of attack",
-                b.mach,
+                Short(b.mach),
                 b.alpha.len()
             ),
         ));

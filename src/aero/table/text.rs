@@ -2,6 +2,7 @@
 //! column, numbers as Fortran writes them, touching fields, and the checks every curve gets.
 
 use super::TableError;
+use crate::numeric::short::Short;
 
 /// Where errors point: the source's name.
 #[derive(Clone, Copy)]
@@ -263,7 +264,10 @@ pub(super) fn check_alpha(
     if !(-180.0..=180.0).contains(&alpha) {
         return Err(src.at(
             t,
-            format!("{what}: alpha = {alpha} deg is outside [-180, 180]"),
+            format!(
+                "{what}: alpha = {} deg is outside [-180, 180]",
+                Short(alpha)
+            ),
         ));
     }
     if let Some((p, line)) = prev
@@ -273,8 +277,10 @@ pub(super) fn check_alpha(
         return Err(src.at(
             t,
             format!(
-                "{what}: alpha = {alpha} deg {how} the previous alpha = {p} deg (line {line}): \
-                 alpha must increase strictly"
+                "{what}: alpha = {} deg {how} the previous alpha = {} deg (line {line}): \
+                 alpha must increase strictly",
+                Short(alpha),
+                Short(p)
             ),
         ));
     }
@@ -290,7 +296,10 @@ pub(super) fn check_mach(
     what: &str,
 ) -> Result<(), TableError> {
     if mach < 0.0 {
-        return Err(src.at(t, format!("{what}: Mach number {mach} is negative")));
+        return Err(src.at(
+            t,
+            format!("{what}: Mach number {} is negative", Short(mach)),
+        ));
     }
     if let Some(p) = prev
         && mach <= p
@@ -298,8 +307,10 @@ pub(super) fn check_mach(
         return Err(src.at(
             t,
             format!(
-                "{what}: Mach number {mach} is not greater than the previous {p}: the Mach \
-                 numbers must increase strictly"
+                "{what}: Mach number {} is not greater than the previous {}: the Mach \
+                 numbers must increase strictly",
+                Short(mach),
+                Short(p)
             ),
         ));
     }

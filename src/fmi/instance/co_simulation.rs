@@ -5,6 +5,7 @@
 use super::{Instance, Kind, MAX_TIME, STATUS, State, Status, input_index, time_tolerance};
 use crate::fmi::description;
 use crate::model::variables::{Access, BaseType};
+use crate::numeric::short::Exact;
 
 impl Instance {
     fn cs_only(&self, function: &str) -> Result<(), Status> {
@@ -30,12 +31,15 @@ impl Instance {
         let t = model.time();
         if !(step > 0.0 && step.is_finite()) {
             return self.error(&format!(
-                "{F}: communicationStepSize = {step} must be positive and finite"
+                "{F}: communicationStepSize = {} must be positive and finite",
+                Exact(step)
             ));
         }
         if !current.is_finite() || (current - t).abs() > time_tolerance(t, step) {
             let msg = format!(
-                "{F}: currentCommunicationPoint = {current} does not match the instance time {t}"
+                "{F}: currentCommunicationPoint = {} does not match the instance time {}",
+                Exact(current),
+                Exact(t)
             );
             return self.error(&msg);
         }
@@ -44,13 +48,17 @@ impl Instance {
             && end - stop > time_tolerance(stop, step)
         {
             return self.error(&format!(
-                "{F}: the step to t = {end} passes stopTime = {stop} (fmi2SetupExperiment)"
+                "{F}: the step to t = {} passes stopTime = {} (fmi2SetupExperiment)",
+                Exact(end),
+                Exact(stop)
             ));
         }
         if !(end.abs() <= MAX_TIME && end > current) {
             return self.error(&format!(
-                "{F}: t = {current} + {step} is not representable (|t| ≤ {MAX_TIME:e} s, the \
-                 step above the clock's resolution)"
+                "{F}: t = {} + {} is not representable (|t| ≤ {MAX_TIME:e} s, the \
+                 step above the clock's resolution)",
+                Exact(current),
+                Exact(step)
             ));
         }
         // Step from the host's time (equal within the tolerance): no drift between the

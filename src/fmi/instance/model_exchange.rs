@@ -5,6 +5,7 @@
 use super::{CONTINUOUS, EVENT, Instance, Kind, MAX_TIME, State, Status};
 use crate::model::Model;
 use crate::model::variables;
+use crate::numeric::short::Exact;
 
 impl Instance {
     fn me_model(&mut self, function: &str, mask: u32) -> Result<&mut Model, Status> {
@@ -32,7 +33,10 @@ impl Instance {
             return self.error(&format!("{F}: time = {t} is not finite"));
         }
         if t.abs() > MAX_TIME {
-            return self.error(&format!("{F}: time = {t} must lie within ±{MAX_TIME:e} s"));
+            return self.error(&format!(
+                "{F}: time = {} must lie within ±{MAX_TIME:e} s",
+                Exact(t)
+            ));
         }
         match self.me_model(F, EVENT | CONTINUOUS) {
             Ok(m) => {

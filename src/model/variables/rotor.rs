@@ -55,8 +55,8 @@ pub(super) fn variables(t: &mut Table) {
     out(
         t,
         "rotor.CT",
-        "",
-        "thrust coefficient T/(rho pi R^2 (Omega R)^2), R = rotor.root_offset + blade.length",
+        "1",
+        "thrust coefficient T/(rho pi R^2 (Omega R)^2), R = blade.root_offset + blade.length",
         OutputGet::Field(|o| o.rotor.ct),
     );
     out(
