@@ -143,7 +143,8 @@ thread_local! {
 
 fn fail(status: RbStatus, message: impl Into<String>) -> RbStatus {
     let text = message.into().replace('\0', " ");
-    LAST_ERROR.with(|e| *e.borrow_mut() = CString::new(text).unwrap_or_default());
+    let text = CString::new(text).expect("interior NULs were replaced");
+    LAST_ERROR.with(|e| *e.borrow_mut() = text);
     status
 }
 

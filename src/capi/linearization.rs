@@ -85,7 +85,8 @@ pub unsafe extern "C" fn rb_instance_linearize(
                 .map_err(|e| fail(RbStatus::ModelError, e.0))?;
             let c = |v: &[String]| -> Vec<CString> {
                 v.iter()
-                    .map(|s| CString::new(s.as_str()).unwrap_or_default())
+                    // The variable table's names: ASCII, no NUL.
+                    .map(|s| CString::new(s.as_str()).expect("a variable name holds no NUL"))
                     .collect()
             };
             let names = [c(&lin.states), c(&lin.inputs), c(&lin.outputs)];

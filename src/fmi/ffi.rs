@@ -50,6 +50,16 @@ struct HostLogger {
 // environment pointer is the host's and is only handed back to its own logger.
 unsafe impl Send for HostLogger {}
 
+/// `text` as a C string for the host's logger, every interior NUL (which would cut the
+/// message there) shown as a space: built from bytes that hold no NUL, so it cannot fail.
+fn c_text(text: &str) -> CString {
+    let bytes: Vec<u8> = text
+        .bytes()
+        .map(|b| if b == 0 { b' ' } else { b })
+        .collect();
+    CString::new(bytes).expect("no NUL byte is left")
+}
+
 impl HostLogger {
     fn log(&self, status: Status, category: &str, message: &str) {
         // The message is a printf format: escape '%'; '#' starts a variable reference
@@ -59,8 +69,7 @@ impl HostLogger {
             .replace('%', "%%")
             .replace('#', "##")
             .replace('\0', " ");
-        let msg = CString::new(text).unwrap_or_default();
-        let cat = CString::new(category).unwrap_or_default();
+        let (msg, cat) = (c_text(&text), c_text(category));
         // SAFETY: a non-null function pointer from the host; all strings are NUL-terminated
         // and live across the call; no variadic arguments (the format has no conversions).
         unsafe {
@@ -166,7 +175,7 @@ unsafe extern "C" fn fmi2Instantiate(
             cb.logger.map(|logger| HostLogger {
                 logger,
                 env: cb.component_environment,
-                name: CString::new(name.unwrap_or("RotorBlade")).unwrap_or_default(),
+                name: c_text(name.unwrap_or("RotorBlade")),
             })
         });
         let fail = |msg: &str| {
@@ -433,10 +442,7 @@ unsafe extern "C" fn fmi2GetString(
         };
         match comp.instance.get_string(vr) {
             Ok(strings) => {
-                comp.strings = strings
-                    .into_iter()
-                    .map(|s| CString::new(s).unwrap_or_default())
-                    .collect();
+                comp.strings = strings;
                 for (out, s) in value.iter_mut().zip(&comp.strings) {
                     *out = s.as_ptr();
                 }

@@ -724,17 +724,27 @@ impl Instance {
         Status::Ok
     }
 
-    /// fmi2GetString: the values, for the FFI layer to keep alive until the next call.
-    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>, Status> {
+    /// fmi2GetString: the values as C strings, for the FFI layer to keep alive until the
+    /// next call. A value a C string cannot carry (a NUL byte: no setter and no FMU state
+    /// lets one in) is an error naming the variable, never an empty string.
+    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<std::ffi::CString>, Status> {
         const F: &str = "fmi2GetString";
         self.ready_to_get(F, false)?;
         vrs.iter()
             .map(|vr| {
                 let v = self.variable(F, *vr, BaseType::String)?;
-                match v.access {
-                    Access::String(get, _) => Ok(get(&self.core.params).to_string()),
+                let value = match v.access {
+                    Access::String(get, _) => get(&self.core.params),
                     _ => unreachable!("base type checked"),
-                }
+                };
+                std::ffi::CString::new(value).map_err(|e| {
+                    self.error(&format!(
+                        "{F}: {} holds a NUL byte (at byte {} of {}): a C string cannot carry it",
+                        v.name,
+                        e.nul_position(),
+                        value.len()
+                    ))
+                })
             })
             .collect()
     }
@@ -912,6 +922,15 @@ impl Instance {
             if let Err(s) = self.settable(F, v) {
                 return s;
             }
+            // A value fmi2GetString could not hand back (from C it cannot hold a NUL; the
+            // Rust callers can pass one).
+            if let Some(at) = value.find('\0') {
+                return self.error(&format!(
+                    "{F}: {} = \"{}\" holds a NUL byte (at byte {at}): a C string cannot carry it",
+                    v.name,
+                    bounded(&value.replace('\0', "\\0"), 80)
+                ));
+            }
             if let Access::String(_, set) = v.access {
                 set(&mut self.core.params, value);
                 self.invalidate();
@@ -1053,5 +1072,7 @@ impl Instance {
 
 #[cfg(test)]
 mod output_cache_tests;
+#[cfg(test)]
+mod strings_tests;
 #[cfg(test)]
 mod tests;
