@@ -143,8 +143,17 @@ impl AirfoilTable {
     /// Reads a C81 or CSV table from `path` (the format from the content, see the module
     /// documentation). Errors name the path, line and column.
     pub fn read(path: &Path) -> Result<AirfoilTable, TableError> {
+        Self::read_via(path, &mut |p| std::fs::read(p))
+    }
+
+    /// As [`AirfoilTable::read`], the bytes read through `read` (a caller that records what
+    /// it read: an FMU state hashes every file the model depends on).
+    pub fn read_via(
+        path: &Path,
+        read: &mut dyn FnMut(&Path) -> std::io::Result<Vec<u8>>,
+    ) -> Result<AirfoilTable, TableError> {
         let source = path.display().to_string();
-        let bytes = std::fs::read(path).map_err(|e| TableError {
+        let bytes = read(path).map_err(|e| TableError {
             source: source.clone(),
             line: 0,
             column: 0,

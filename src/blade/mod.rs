@@ -90,13 +90,24 @@ pub fn load_with_sections(
     path: &Path,
     section: &crate::section::SectionInputs,
 ) -> Result<BladeFile, BladeFileError> {
-    let bytes = read_file(path).map_err(|e| BladeFileError {
+    load_with_sections_via(path, section, &mut read_file)
+}
+
+/// As [`load_with_sections`], every file (the blade file, and the section file a `.bmi`
+/// names) read through `read`: a caller that records what it read (an FMU state hashes
+/// every file the model depends on) sees them all.
+pub fn load_with_sections_via(
+    path: &Path,
+    section: &crate::section::SectionInputs,
+    read: &mut Reader,
+) -> Result<BladeFile, BladeFileError> {
+    let bytes = read(path).map_err(|e| BladeFileError {
         path: path.to_path_buf(),
         line: 0,
         column: 0,
         message: format!("cannot read the blade file: {e}"),
     })?;
-    parse_with_sections(path, &bytes, &mut read_file, Some(section))
+    parse_with_sections(path, &bytes, read, Some(section))
 }
 
 /// As [`load`] on `bytes` already read from `path`; `read` reads the files it names. A

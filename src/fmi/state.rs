@@ -1,7 +1,7 @@
 //! FMU state: in-memory snapshots (fmi2GetFMUstate/SetFMUstate) and their serialized form.
 //!
-//! A snapshot is a copy of everything the instance holds. The serialized form is a versioned,
-//! checked byte format, not a memory image:
+//! A snapshot is a copy of everything the instance holds, the model itself included. The
+//! serialized form is a versioned, checked byte format, not a memory image:
 //!
 //! ```text
 //! "RBFS" | version u32 | payload length u64 | payload | FNV-1a-64 of the payload
@@ -9,33 +9,50 @@
 //!        | every parameter of the variable table, in table order (Real f64, Integer i32,
 //!          Boolean u8, String u32 length + UTF-8)
 //!        | blade file applied u8
-//!        | has model u8 [ time f64 | trim inputs N×f64 | modal pairs u32 | (q, q̇) f64 pairs
-//!                        | azimuth carrier t, sin, cos f64 | age u32
-//!                        | forward flight's last error estimate f64 | flight u8
-//!                        | trimmed controls 3×f64 ]
+//!        | has model u8 [ time f64 | trim inputs N×f64 | blades u32
+//!                        | per blade: modal pairs u32 | (q, q̇) f64 pairs
+//!                                   | azimuth carrier t, sin, cos f64 | age u32
+//!                                   | last error estimate f64
+//!                        | inflow u8 [ ν0, νs, νc f64 | last error estimate f64 ]
+//!                        | flight u8 | trimmed controls 3×f64
+//!                        | files u32 | per file: parameter (u32 length + UTF-8)
+//!                                   | path (u32 length + UTF-8) | FNV-1a-64 of its bytes u64 ]
 //! ```
 //!
-//! little-endian. Deserializing rebuilds the model from the parameters (the eigenproblem is
-//! deterministic) and restores time and modal state; a truncated, corrupted or foreign buffer
-//! is an error that says what is wrong.
+//! little-endian; N = [`crate::model::N_INPUTS`], in the order of [`crate::model::Input`].
+//!
+//! Deserializing rebuilds the model from the parameters (the eigenproblem is deterministic)
+//! and restores time and modal state. The files the model was built from (the blade file,
+//! the section file a `.bmi` names, the airfoil table) are read again for that: each must
+//! hash as it did when the state was saved, or the restore is refused naming the parameter
+//! and the file ([`crate::model::SourceFile`]). A buffer with a valid checksum can still be
+//! crafted, so every field is checked: a time within the FMI layer's
+//! [`super::instance::MAX_TIME`]; every input within its declared range, every rate and
+//! Real parameter finite, every string free of NUL (a C host could not read it back); the
+//! trimmed controls within the trim's own bounds; the modal coordinates, velocities and
+//! inflow finite and below the physical bounds of [`crate::model::Model::check_dynamic_state`].
+//! A truncated, corrupted, foreign or impossible buffer is an error that names what is
+//! wrong, with the value in `{:e}` form.
 
-use super::instance::State;
+use super::instance::{MAX_TIME, State};
 use crate::model::variables::{Access, Causality, variables};
-use crate::model::{DynamicState, Inputs, Model, Parameters};
+use crate::model::{DynamicState, Input, Inputs, Model, Parameters, SourceFile};
 use crate::numeric::fnv::fnv1a;
 use crate::response::Azimuth;
 
 const MAGIC: &[u8; 4] = b"RBFS";
 /// 2: the input rates follow the inputs; the model block holds the inputs it was derived at
 /// and, after the modal pairs, the carried azimuth (sin ψ, cos ψ, age). 3: the real-blade
-/// parameters (issue 11) in the table and the "blade file applied" byte after them. 4: every
-/// input of [`crate::model::Input`] (N = [`crate::model::N_INPUTS`], in value order) and its
-/// rate, and the forward-flight parameters (issue 12).
+/// parameters in the table and the "blade file applied" byte after them. 4: every input of
+/// [`crate::model::Input`] and its rate, and the forward-flight parameters.
 /// 5: after the azimuth carrier, forward flight's last error estimate and the response kind
 /// (1 forward flight, 0 the paper's), so that a restore rebuilds the response it was.
 /// 6: every blade's pairs and carrier, the inflow state. 7: after the response kind, the
 /// trimmed controls (3 f64), taken as they are on a restore instead of solving the trim again.
-const VERSION: u32 = 7;
+/// 8: each blade's error estimate after its carrier and the inflow's after the inflow state
+/// (one maximum restored into every part stayed there); after the controls, the files the
+/// model was built from with the hashes of their bytes.
+const VERSION: u32 = 8;
 
 /// Everything an instance holds, as fmi2GetFMUstate copies it.
 #[derive(Debug, Clone)]
@@ -78,6 +95,12 @@ fn state_code(s: State) -> u8 {
 
 fn state_from(code: u8) -> Option<State> {
     STATES.get(code as usize).copied()
+}
+
+/// `bytes` as a u32 length and the bytes.
+fn put_text(p: &mut Vec<u8>, bytes: &[u8]) {
+    p.extend_from_slice(&(bytes.len() as u32).to_le_bytes());
+    p.extend_from_slice(bytes);
 }
 
 impl Snapshot {
@@ -125,11 +148,7 @@ impl Snapshot {
                 Access::Real(get, _) => p.extend_from_slice(&get(&self.params).to_le_bytes()),
                 Access::Integer(get, _) => p.extend_from_slice(&get(&self.params).to_le_bytes()),
                 Access::Boolean(get, _) => p.push(get(&self.params) as u8),
-                Access::String(get, _) => {
-                    let s = get(&self.params).as_bytes();
-                    p.extend_from_slice(&(s.len() as u32).to_le_bytes());
-                    p.extend_from_slice(s);
-                }
+                Access::String(get, _) => put_text(&mut p, get(&self.params).as_bytes()),
                 _ => unreachable!("parameters are Real, Integer, Boolean or String"),
             }
         }
@@ -147,7 +166,7 @@ impl Snapshot {
                 }
                 let d = m.dynamic_state();
                 p.extend_from_slice(&(d.pairs.len() as u32).to_le_bytes());
-                for (pairs, a) in d.pairs.iter().zip(&d.carriers) {
+                for ((pairs, a), e) in d.pairs.iter().zip(&d.carriers).zip(&d.errors) {
                     p.extend_from_slice(&(pairs.len() as u32).to_le_bytes());
                     for (q, v) in pairs {
                         p.extend_from_slice(&q.to_le_bytes());
@@ -157,6 +176,7 @@ impl Snapshot {
                         p.extend_from_slice(&v.to_le_bytes());
                     }
                     p.extend_from_slice(&a.age.to_le_bytes());
+                    p.extend_from_slice(&e.to_le_bytes());
                 }
                 match d.inflow {
                     None => p.push(0),
@@ -165,12 +185,19 @@ impl Snapshot {
                         for v in nu {
                             p.extend_from_slice(&v.to_le_bytes());
                         }
+                        p.extend_from_slice(&d.inflow_error.to_le_bytes());
                     }
                 }
-                p.extend_from_slice(&d.error_estimate.to_le_bytes());
                 p.push(m.is_flight() as u8);
                 for v in m.derived().trim {
                     p.extend_from_slice(&v.to_le_bytes());
+                }
+                let files = m.sources();
+                p.extend_from_slice(&(files.len() as u32).to_le_bytes());
+                for f in files {
+                    put_text(&mut p, f.parameter.as_bytes());
+                    put_text(&mut p, f.path.to_string_lossy().as_bytes());
+                    p.extend_from_slice(&f.hash.to_le_bytes());
                 }
             }
         }
@@ -218,20 +245,8 @@ impl Snapshot {
         let start_time = r.f64()?;
         let inputs = r.inputs()?;
         let input_rates = r.inputs()?;
-        // A buffer with a valid checksum can still be crafted: no non-finite value gets in.
-        if !(start_time.is_finite() && start_time.abs() <= super::instance::MAX_TIME) {
-            return Err(format!(
-                "FMU state: start time {start_time} is not a valid time"
-            ));
-        }
-        if let Some(bad) = inputs
-            .0
-            .into_iter()
-            .chain(input_rates.0)
-            .find(|v| !v.is_finite())
-        {
-            return Err(format!("FMU state: an input or input rate is {bad}"));
-        }
+        check_time("start time", start_time)?;
+        check_inputs(&inputs, &input_rates)?;
         // The resources folder is the instance's, not the state's (relative blade files).
         let mut params = Parameters {
             resource_dir: resource_dir.map(std::path::Path::to_path_buf),
@@ -242,17 +257,18 @@ impl Snapshot {
             .filter(|v| v.causality == Causality::Parameter)
         {
             match var.access {
-                Access::Real(_, set) => set(&mut params, r.f64()?),
+                Access::Real(_, set) => {
+                    let v = r.f64()?;
+                    if !v.is_finite() {
+                        return Err(format!("FMU state: {} = {v:e}: must be finite", var.name));
+                    }
+                    set(&mut params, v)
+                }
                 Access::Integer(_, set) => {
                     set(&mut params, r.i32()?).map_err(|e| format!("FMU state: {e}"))?
                 }
                 Access::Boolean(_, set) => set(&mut params, r.u8()? != 0),
-                Access::String(_, set) => {
-                    let n = r.u32()? as usize;
-                    let s = std::str::from_utf8(r.take(n)?)
-                        .map_err(|_| format!("FMU state: {} is not UTF-8", var.name))?;
-                    set(&mut params, s);
-                }
+                Access::String(_, set) => set(&mut params, &r.text(&var.name)?),
                 _ => unreachable!("parameters are Real, Integer, Boolean or String"),
             }
         }
@@ -265,7 +281,10 @@ impl Snapshot {
             0 => None,
             1 => {
                 let time = r.f64()?;
+                check_time("time", time)?;
                 let trim_inputs = r.inputs()?;
+                check_inputs(&trim_inputs, &Inputs::ZERO)
+                    .map_err(|e| format!("{e} (the inputs the model was derived at)"))?;
                 let blades = r.u32()? as usize;
                 if blades > crate::response::MAX_BLADES {
                     return Err(format!("FMU state: {blades} blades is implausible"));
@@ -273,10 +292,11 @@ impl Snapshot {
                 let mut d = DynamicState {
                     pairs: Vec::with_capacity(blades),
                     carriers: Vec::with_capacity(blades),
+                    errors: Vec::with_capacity(blades),
                     inflow: None,
-                    error_estimate: 0.0,
+                    inflow_error: 0.0,
                 };
-                for _ in 0..blades {
+                for k in 0..blades {
                     let n = r.u32()? as usize;
                     if n > 100_000 {
                         return Err(format!("FMU state: {n} modal pairs is implausible"));
@@ -286,28 +306,49 @@ impl Snapshot {
                         pairs.push((r.f64()?, r.f64()?));
                     }
                     d.pairs.push(pairs);
-                    d.carriers.push(Azimuth {
+                    let carrier = Azimuth {
                         t: r.f64()?,
                         sin: r.f64()?,
                         cos: r.f64()?,
                         age: r.u32()?,
-                    });
+                    };
+                    if !carrier.t.is_nan() {
+                        check_time(&format!("blade {}'s azimuth time", k + 1), carrier.t)?;
+                    }
+                    d.carriers.push(carrier);
+                    d.errors.push(r.f64()?);
                 }
                 d.inflow = match r.u8()? {
                     0 => None,
-                    1 => Some([r.f64()?, r.f64()?, r.f64()?]),
+                    1 => {
+                        let nu = [r.f64()?, r.f64()?, r.f64()?];
+                        d.inflow_error = r.f64()?;
+                        Some(nu)
+                    }
                     _ => return Err("FMU state: bad inflow flag".into()),
                 };
-                d.error_estimate = r.f64()?;
                 let flight = match r.u8()? {
                     0 => false,
                     1 => true,
                     _ => return Err("FMU state: bad response kind".into()),
                 };
                 let controls = [r.f64()?, r.f64()?, r.f64()?];
-                if controls.iter().any(|c| !c.is_finite()) {
-                    return Err("FMU state: non-finite trimmed controls".into());
+                let n_files = r.u32()? as usize;
+                if n_files > 16 {
+                    return Err(format!("FMU state: {n_files} files is implausible"));
                 }
+                let mut files = Vec::with_capacity(n_files);
+                for _ in 0..n_files {
+                    files.push(SourceFile {
+                        parameter: r.text("a file's parameter")?,
+                        path: r.text("a file's path")?.into(),
+                        hash: r.u64()?,
+                    });
+                }
+                // The files first: a rebuild on a rewritten file is refused as that, not by
+                // whatever the new file makes of the model.
+                crate::model::sources::check_unchanged(&params, &files)
+                    .map_err(|e| format!("FMU state: {e}"))?;
                 // Rebuilt at the inputs it was derived at (the trim depends on them), then
                 // moved to the current inputs and rates.
                 let mut m = Model::rebuild(
@@ -318,6 +359,8 @@ impl Snapshot {
                     Some(controls),
                 )
                 .map_err(|e| format!("FMU state: rebuilding the model: {e}"))?;
+                m.check_sources(&files)
+                    .map_err(|e| format!("FMU state: {e}"))?;
                 m.set_inputs_and_rates(inputs, input_rates)
                     .map_err(|e| format!("FMU state: {e}"))?;
                 m.restore(time, &d).map_err(|e| e.0)?;
@@ -338,6 +381,36 @@ impl Snapshot {
             dirty,
         })
     }
+}
+
+/// A time of the state: finite and within the FMI layer's ±[`MAX_TIME`].
+fn check_time(what: &str, t: f64) -> Result<(), String> {
+    if t.is_finite() && t.abs() <= MAX_TIME {
+        Ok(())
+    } else {
+        Err(format!(
+            "FMU state: {what} = {t:e}: must lie within ±{MAX_TIME:e} s"
+        ))
+    }
+}
+
+/// Every input within its declared range ([`crate::model::input::InputInfo`]) and every rate
+/// finite, each error naming the variable.
+fn check_inputs(inputs: &Inputs, rates: &Inputs) -> Result<(), String> {
+    for i in Input::ALL {
+        let info = i.info();
+        let (v, rate) = (inputs[i], rates[i]);
+        if !(v.is_finite() && v.abs() <= info.limit) {
+            return Err(format!("FMU state: {} = {v:e}: {}", info.name, info.range));
+        }
+        if !rate.is_finite() {
+            return Err(format!(
+                "FMU state: der({}) = {rate:e}: must be finite",
+                info.name
+            ));
+        }
+    }
+    Ok(())
 }
 
 struct Reader<'a> {
@@ -369,6 +442,25 @@ impl<'a> Reader<'a> {
             self.take(4)?.try_into().expect("4 bytes"),
         ))
     }
+    fn u64(&mut self) -> Result<u64, String> {
+        Ok(u64::from_le_bytes(
+            self.take(8)?.try_into().expect("8 bytes"),
+        ))
+    }
+    /// A u32 length and that many bytes of UTF-8 text with no NUL (a C string could not
+    /// carry it: fmi2GetString would cut it); errors name `what`.
+    fn text(&mut self, what: &str) -> Result<String, String> {
+        let n = self.u32()? as usize;
+        let s = std::str::from_utf8(self.take(n)?)
+            .map_err(|_| format!("FMU state: {what} is not UTF-8"))?;
+        if let Some(at) = s.find('\0') {
+            return Err(format!(
+                "FMU state: {what} holds a NUL byte (at byte {at} of {n}), which a C string \
+                 cannot carry"
+            ));
+        }
+        Ok(s.to_string())
+    }
     fn inputs(&mut self) -> Result<Inputs, String> {
         let mut out = Inputs::ZERO;
         for v in out.0.iter_mut() {
@@ -383,6 +475,8 @@ impl<'a> Reader<'a> {
     }
 }
 
+#[cfg(test)]
+mod crafted_tests;
 #[cfg(test)]
 mod tests {
     use super::*;

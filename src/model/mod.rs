@@ -13,6 +13,8 @@ pub mod linearize;
 mod parameters;
 mod rotor;
 mod shared;
+pub mod sources;
+mod state_checks;
 pub mod states;
 mod trim;
 pub mod variables;
@@ -21,6 +23,7 @@ pub use dynamics::Dynamics;
 pub use flight::{AeroModel, FlightParameters, InflowKind, RootKind, TrimMode};
 pub use input::{Input, Inputs, N_INPUTS};
 pub use parameters::{Parameters, PitchMode, disk_loading_lift};
+pub use sources::SourceFile;
 pub use states::{DynamicState, Slot};
 
 use crate::aero;
@@ -131,6 +134,9 @@ pub struct Model {
     /// Whether any of `input_rates` is non-zero (set with them: the step asks it each time).
     moving: bool,
     time: f64,
+    /// The files read at initialization, with the hashes of their bytes (an FMU state
+    /// carries them: [`sources`]).
+    sources: Vec<SourceFile>,
     /// Model Exchange: the values of the declared states no blade uses (modes past
     /// `solver.modes`, blades past `rotor.blades`, the inflow states without dynamic
     /// inflow), by state slot; empty while all are 0. FMI 2 fixes the count in the XML
@@ -228,7 +234,8 @@ impl Model {
     ) -> Result<Model, ModelError> {
         params.validate()?;
         validate_inputs(&inputs)?;
-        let (params, blade) = params.with_blade_file()?;
+        let mut sources = Vec::new();
+        let (params, blade) = params.with_blade_file_recorded(&mut sources)?;
         let params = params.with_hinge_offset();
         let section = params.section.analyse()?;
         let (derived, fe, modes) = Self::derive(&params, section, &inputs, blade.as_deref())?;
@@ -238,7 +245,7 @@ impl Model {
         if flight {
             flight::check_advance_ratio(&params, &inputs)?;
         }
-        let airfoil = params.airfoil_table()?;
+        let airfoil = params.airfoil_table_recorded(&mut sources)?;
         let kind = Kind::of(flight, &airfoil);
         let blades = Self::blades_for(&params, &derived, &fe, &modes, &inputs, &u0, &kind)?;
         let extras = Self::extras(&params, &fe);
@@ -259,6 +266,7 @@ impl Model {
             input_rates: Inputs::ZERO,
             moving: false,
             time: start_time,
+            sources,
             spare: Vec::new(),
         };
         if model.inflow.is_some() {
@@ -267,11 +275,13 @@ impl Model {
         }
         match (model.trims(), trim) {
             (true, Some(c)) => {
+                model.check_controls(c)?;
                 model.derived.trim = c;
                 model.apply_inputs();
             }
             (true, None) => model.trim_rotor(true)?,
-            (false, _) => {}
+            (false, Some(c)) => model.check_controls(c)?,
+            (false, None) => {}
         }
         Ok(model)
     }

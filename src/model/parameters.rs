@@ -2,6 +2,7 @@
 //! (the paper's case), its validation, and how it turns into the structure (the blade file,
 //! the beam, the finite-element model) and the aerodynamics.
 
+use super::sources::{AIRFOIL_TABLE, BLADE_FILE, SourceFile};
 use super::{FlightParameters, ModelError, RootKind, check, variables};
 use crate::aero::{self, BladeElement};
 use crate::blade::{BladeFile, BladeTable, Format, TipMass};
@@ -259,6 +260,18 @@ impl Parameters {
         self.resource_path(&self.blade_properties)
     }
 
+    /// The path the file parameter `parameter` (`blade.properties`, `aero.airfoil_table`)
+    /// names, resolved as the model reads it, and its value; None for another name or an
+    /// empty value.
+    pub fn file_parameter(&self, parameter: &str) -> Option<(std::path::PathBuf, &str)> {
+        let value = match parameter {
+            BLADE_FILE => &self.blade_properties,
+            AIRFOIL_TABLE => &self.flight.airfoil_table,
+            _ => return None,
+        };
+        Some((self.resource_path(value)?, value.as_str()))
+    }
+
     /// A file parameter's path: None when empty; absolute as it is; relative against
     /// [`Parameters::resource_dir`] (the FMU's `resources/`), else the working directory.
     fn resource_path(&self, name: &str) -> Option<std::path::PathBuf> {
@@ -283,6 +296,15 @@ impl Parameters {
     /// # Errors
     /// The file's own error, naming the file, line and column.
     pub fn with_blade_file(&self) -> Result<(Parameters, Option<Arc<BladeFile>>), ModelError> {
+        self.with_blade_file_recorded(&mut Vec::new())
+    }
+
+    /// As [`Parameters::with_blade_file`], every file read pushed onto `sources` with the
+    /// hash of its bytes (the blade file, then the section file a `.bmi` names).
+    pub fn with_blade_file_recorded(
+        &self,
+        sources: &mut Vec<SourceFile>,
+    ) -> Result<(Parameters, Option<Arc<BladeFile>>), ModelError> {
         if let Some(table) = &self.blade_table {
             let mut p = self.clone();
             if p.pitch_mode == Parameters::default().pitch_mode {
@@ -298,12 +320,14 @@ impl Parameters {
         let Some(path) = self.blade_path() else {
             return Ok((self.clone(), None));
         };
-        let file = crate::blade::load_with_sections(&path, &self.section).map_err(|e| {
-            ModelError(format!(
-                "blade.properties = \"{}\": {e}",
-                self.blade_properties
-            ))
-        })?;
+        let mut read = SourceFile::recorder(BLADE_FILE, sources, crate::blade::read_file);
+        let file =
+            crate::blade::load_with_sections_via(&path, &self.section, &mut read).map_err(|e| {
+                ModelError(format!(
+                    "blade.properties = \"{}\": {e}",
+                    self.blade_properties
+                ))
+            })?;
         let d = Parameters::default();
         let mut p = self.clone();
         if p.blade_applied {
@@ -434,11 +458,21 @@ impl Parameters {
     pub fn airfoil_table(
         &self,
     ) -> Result<Option<Arc<crate::aero::table::AirfoilTable>>, ModelError> {
+        self.airfoil_table_recorded(&mut Vec::new())
+    }
+
+    /// As [`Parameters::airfoil_table`], the file read pushed onto `sources` with the hash
+    /// of its bytes.
+    pub fn airfoil_table_recorded(
+        &self,
+        sources: &mut Vec<SourceFile>,
+    ) -> Result<Option<Arc<crate::aero::table::AirfoilTable>>, ModelError> {
         let name = self.flight.airfoil_table.trim();
         let Some(path) = self.resource_path(name) else {
             return Ok(None);
         };
-        crate::aero::table::AirfoilTable::read(&path)
+        let mut read = SourceFile::recorder(AIRFOIL_TABLE, sources, |p| std::fs::read(p));
+        crate::aero::table::AirfoilTable::read_via(&path, &mut read)
             .map(|t| Some(Arc::new(t)))
             .map_err(|e| ModelError(format!("aero.airfoil_table = \"{name}\": {e}")))
     }

@@ -37,14 +37,21 @@ pub fn slot(s: usize) -> Slot {
     }
 }
 
-/// The dynamic state of an FMU state: per blade its modal pairs and its paper carrier; the
-/// inflow state; the last step's error estimate.
+/// The dynamic state of an FMU state: per blade its modal pairs, its paper carrier and its
+/// last step's error estimate; the inflow state and its last step's error estimate.
+///
+/// The estimates are kept apart, as the model holds them: `solver.error_estimate` is their
+/// maximum, and under Pitt–Peters inflow only the inflow's moves (the rotor steps as one
+/// system); one maximum restored into every part would stay there for good.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DynamicState {
     pub pairs: Vec<Vec<(f64, f64)>>,
     pub carriers: Vec<Azimuth>,
+    /// Each blade's last error estimate (0 for the exact paper stepping).
+    pub errors: Vec<f64>,
     pub inflow: Option<[f64; 3]>,
-    pub error_estimate: f64,
+    /// The inflow's last error estimate (0 without dynamic inflow).
+    pub inflow_error: f64,
 }
 
 impl Model {
@@ -53,8 +60,9 @@ impl Model {
         DynamicState {
             pairs: self.blades.iter().map(Dynamics::state).collect(),
             carriers: self.blades.iter().map(Dynamics::azimuth_carrier).collect(),
+            errors: self.blades.iter().map(Dynamics::error_estimate).collect(),
             inflow: self.inflow.as_ref().map(|d| d.nu),
-            error_estimate: self.error_estimate(),
+            inflow_error: self.inflow.as_ref().map_or(0.0, |d| d.last_error),
         }
     }
 
@@ -66,58 +74,26 @@ impl Model {
     }
 
     /// Restore the dynamic state (as from [`Model::dynamic_state`]) at `time`. The
-    /// parameters and inputs must be the ones the state was taken with.
+    /// parameters and inputs must be the ones the state was taken with. Every value is
+    /// checked first ([`Model::check_dynamic_state`]); on error nothing has changed.
     pub fn restore(&mut self, time: f64, state: &DynamicState) -> Result<(), ModelError> {
-        let e = state.error_estimate;
-        if !(e.is_finite() && e >= 0.0) {
+        if !time.is_finite() {
             return Err(ModelError(format!(
-                "FMU state: error estimate {e} is not a valid estimate"
+                "FMU state: time = {time:e} is not finite"
             )));
         }
-        if state.pairs.len() != self.blades.len() || state.carriers.len() != self.blades.len() {
-            return Err(ModelError(format!(
-                "FMU state has {} blades, the model {}",
-                state.pairs.len(),
-                self.blades.len()
-            )));
+        self.check_dynamic_state(state)?;
+        for (k, b) in self.blades.iter_mut().enumerate() {
+            b.set_azimuth_carrier(state.carriers[k])
+                .map_err(|e| ModelError(e.0))?;
         }
-        if state.inflow.is_some() != self.inflow.is_some() {
-            return Err(ModelError(
-                "FMU state: the inflow state does not match rotor.inflow".into(),
-            ));
-        }
-        let finite = |v: &f64| v.is_finite();
-        if !time.is_finite()
-            || state
-                .pairs
-                .iter()
-                .flatten()
-                .any(|(q, v)| !q.is_finite() || !v.is_finite())
-            || !state.inflow.iter().flatten().all(finite)
-        {
-            return Err(ModelError("FMU state holds a non-finite value".into()));
-        }
-        for (b, pairs) in self.blades.iter().zip(&state.pairs) {
-            if pairs.len() != b.n_modes() {
-                return Err(ModelError(format!(
-                    "FMU state has {} modal coordinates, the model {}",
-                    pairs.len(),
-                    b.n_modes()
-                )));
-            }
-        }
-        for (b, (pairs, a)) in self
-            .blades
-            .iter_mut()
-            .zip(state.pairs.iter().zip(&state.carriers))
-        {
-            b.set_azimuth_carrier(*a).map_err(|e| ModelError(e.0))?;
-            b.set_error_estimate(e);
-            b.set_state(pairs.iter().copied());
+        for (k, b) in self.blades.iter_mut().enumerate() {
+            b.set_error_estimate(state.errors[k]);
+            b.set_state(state.pairs[k].iter().copied());
         }
         if let (Some(d), Some(nu)) = (&mut self.inflow, state.inflow) {
             d.nu = nu;
-            d.last_error = e;
+            d.last_error = state.inflow_error;
             self.apply_inputs();
         }
         self.time = time;

@@ -52,24 +52,14 @@ impl Model {
                 lift_moment: f.lift_moment,
             }
         };
-        let table = self.airfoil.is_some();
+        let (pitch_limit, pitch_model) = self.trim_pitch_limit();
         let problem = Problem {
             thrust: self.params.flight.thrust_target,
             blades: self.blades.len(),
             t0: self.time,
             pitt_peters: self.inflow.is_some(),
-            // Linear lift holds within the model's pitch range; a table carries its own stall
-            // (ours: 45 degrees, deep in it).
-            pitch_limit: if table {
-                TABLE_PITCH_LIMIT
-            } else {
-                crate::aero::MAX_TRIM_PITCH
-            },
-            pitch_model: if table {
-                "the airfoil table's trim range"
-            } else {
-                "linear unstalled lift"
-            },
+            pitch_limit,
+            pitch_model,
         };
         let solved = trim::solve(&blade, &problem, &measure)?;
         self.derived.trim = solved.controls;
@@ -84,6 +74,59 @@ impl Model {
             }
         }
         self.apply_inputs();
+        Ok(())
+    }
+
+    /// The largest |collective| + |cyclic| a trim may reach (the root pitch over a
+    /// revolution: base pitch, inputs and controls together) and what it is of: linear lift
+    /// holds within the model's pitch range; a table carries its own stall (ours: 45
+    /// degrees, deep in it).
+    fn trim_pitch_limit(&self) -> (f64, &'static str) {
+        if self.airfoil.is_some() {
+            (TABLE_PITCH_LIMIT, "the airfoil table's trim range")
+        } else {
+            (crate::aero::MAX_TRIM_PITCH, "linear unstalled lift")
+        }
+    }
+
+    /// Check trimmed controls a restore brings (an FMU state carries them, and a crafted
+    /// one can carry anything): without a trim they are zero; with one, they are finite and
+    /// keep the root pitch at the inputs the trim was solved at within the trim's own range
+    /// ([`crate::flight::trim::Problem::pitch_limit`]), as every trim the solver accepts
+    /// does.
+    pub(super) fn check_controls(&self, controls: [f64; 3]) -> Result<(), ModelError> {
+        const NAMES: [&str; 3] = ["trim.collective", "trim.cyclic_cos", "trim.cyclic_sin"];
+        let [c0, c1, c2] = controls;
+        let named = || {
+            format!(
+                "{} = {c0:e}, {} = {c1:e}, {} = {c2:e}",
+                NAMES[0], NAMES[1], NAMES[2]
+            )
+        };
+        if !self.trims() {
+            if let Some(k) = controls.iter().position(|&c| c != 0.0) {
+                return Err(ModelError(format!(
+                    "{} = {:e}: trim.mode is not thrust_and_moments, so the \
+                     trimmed controls are 0",
+                    NAMES[k], controls[k]
+                )));
+            }
+            return Ok(());
+        }
+        let (limit, model) = self.trim_pitch_limit();
+        let flown = crate::flight::rotor::with_controls(self.trim_inputs, controls);
+        let collective = self.base_pitch() + flown[super::Input::Collective];
+        let cyclic = flown[super::Input::CyclicCos].hypot(flown[super::Input::CyclicSin]);
+        let pitch = collective.abs() + cyclic;
+        // The solver refuses a trial past the limit with the same sums; the margin only
+        // absorbs their rounding.
+        if !(pitch.is_finite() && pitch <= limit * (1.0 + 1e-12)) {
+            return Err(ModelError(format!(
+                "{}: the root pitch |collective| + |cyclic| reaches {pitch:e} rad, \
+                 beyond the trim's ±{limit} rad ({model})",
+                named()
+            )));
+        }
         Ok(())
     }
 }

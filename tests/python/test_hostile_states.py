@@ -457,7 +457,7 @@ def test_a_restored_pitt_peters_state_steps_the_same_error_estimate(lib):
 def test_a_state_with_a_nul_in_a_string_parameter_is_refused(lib):
     """A string parameter holding a NUL byte cannot reach a C host (fmi2GetString would cut
     or drop it): such a state is refused naming the parameter, and nothing else moved."""
-    for state in ("Instantiated", "StepComplete"):
+    for state in ("StepComplete", "Instantiated"):
         with Instance(lib) as inst:
             if state == "StepComplete":
                 inst.initialize()
@@ -468,10 +468,11 @@ def test_a_state_with_a_nul_in_a_string_parameter_is_refused(lib):
             s, back = _deserialize(inst, encode(lib, d))
             if s == OK:
                 assert inst.lib.fmi2SetFMUstate(inst.c, back) == OK
-                got = inst.get_string("shell.layup")
                 _free(inst, back)
-                raise AssertionError(f"accepted; fmi2GetString then gives {got}")
+                got = inst.get_string("shell.layup") if state == "StepComplete" else None
+                raise AssertionError(f"{state}: accepted; fmi2GetString then gives {got}")
             expect_error(inst, m, s, "fmi2DeSerializeFMUstate", "shell.layup", "NUL")
             assert not back
-            assert inst.get_string("shell.layup")[0] == OK
             inst.usable()
+            layup = decode(lib, good)["params"]["shell.layup"].decode()
+            assert inst.get_string("shell.layup") == (OK, layup)
