@@ -261,10 +261,10 @@ def _airfoil(path, slope):
 def test_a_state_is_refused_when_a_file_it_was_built_from_changed(lib, tmp_path, which):
     """The model of a state reads a blade file (a .bmi and the section file it names) or an
     airfoil table; rewritten after the state was saved, the restore is refused naming the
-    parameter, the file and that it changed (not rebuilt on the new file: a .bmi's rot_rpm
-    of 60 rpm rewritten to 72 would move the first flap frequency from 8.41 to 10.5 Hz under
-    the state). With the file put back the same bytes restore and step; and a fresh
-    instance initializes on the new file."""
+    parameter, the file and that it changed (not rebuilt on the new file: the .bmi's rot_rpm
+    of 60 rewritten to 72 moves the first frequency of this blade from 1.78 to 1.95 Hz, which
+    the saved modal state does not belong to). With the file put back the same bytes restore
+    and step; and a fresh instance initializes on the new file."""
     if which == "airfoil table":
         changed = _airfoil(tmp_path / "polar.csv", 5.7)
         config = {"integers": [("aero.model", 3)], "reals": [("aero.V_inf", 0.0)]}
