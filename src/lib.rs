@@ -3,6 +3,7 @@
 pub mod aero;
 pub mod blade;
 pub mod capi;
+pub mod files;
 pub mod flight;
 pub mod fmi;
 #[doc(hidden)]

@@ -141,10 +141,12 @@ pub struct AirfoilTable {
 
 impl AirfoilTable {
     /// Reads a C81 or CSV table from `path` (the format from the content, see the module
-    /// documentation). Errors name the path, line and column.
+    /// documentation) through [`crate::files::read`]: a regular file of at most
+    /// [`crate::files::MAX_FILE_BYTES`], never a device, FIFO or directory. Errors name the
+    /// path, line and column.
     pub fn read(path: &Path) -> Result<AirfoilTable, TableError> {
         let source = path.display().to_string();
-        let bytes = std::fs::read(path).map_err(|e| TableError {
+        let bytes = crate::files::read(path).map_err(|e| TableError {
             source: source.clone(),
             line: 0,
             column: 0,

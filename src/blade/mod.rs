@@ -54,22 +54,13 @@ pub struct BladeFile {
     pub main: Option<BmodesMain>,
 }
 
-/// Larger files are refused before reading (a blade table is a few kB).
-pub const MAX_FILE_BYTES: u64 = 16 << 20;
+/// Larger files are refused (a blade table is a few kB): [`crate::files::MAX_FILE_BYTES`].
+pub const MAX_FILE_BYTES: u64 = crate::files::MAX_FILE_BYTES;
 
-/// Reads a regular file of at most [`MAX_FILE_BYTES`].
+/// Reads a regular file of at most [`MAX_FILE_BYTES`], without blocking on a FIFO
+/// ([`crate::files::read`], the reader of every file the model opens).
 pub fn read_file(path: &Path) -> std::io::Result<Vec<u8>> {
-    let meta = std::fs::metadata(path)?;
-    if !meta.is_file() {
-        return Err(std::io::Error::other("not a regular file"));
-    }
-    if meta.len() > MAX_FILE_BYTES {
-        return Err(std::io::Error::other(format!(
-            "{} bytes, more than the {MAX_FILE_BYTES} a blade file may have",
-            meta.len()
-        )));
-    }
-    std::fs::read(path)
+    crate::files::read(path)
 }
 
 /// Reads a blade file, detecting its format from the content. A `.bmi`'s section file is
