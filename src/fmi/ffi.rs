@@ -213,7 +213,7 @@ unsafe extern "C" fn fmi2Instantiate(
                 Status::Warning,
                 "logStatusWarning",
                 &format!(
-                    "fmi2Instantiate: resource location \"{}\" is not a file: URI; ignored (relative blade.properties files are then read from the working directory)",
+                    "fmi2Instantiate: resource location \"{}\" is not a file: URI of this machine; ignored (relative blade.properties and aero.airfoil_table names are then read from the working directory)",
                     resources.unwrap_or_default()
                 ),
             ),
@@ -230,15 +230,23 @@ unsafe extern "C" fn fmi2Instantiate(
 }
 
 /// The folder of a `file:` URI (`file:///abs/path`, `file:/abs/path`, `file://localhost/…`),
-/// percent-decoded (RFC 8089); `None` for any other scheme.
+/// percent-decoded (RFC 8089); `None` for any other scheme. The scheme and the host are
+/// case-insensitive (RFC 3986 §3.1 and §3.2.2): `FILE:///…` and `File://LOCALHOST/…` are the
+/// same URI as `file:///…`.
 fn resource_dir(uri: &str) -> Option<std::path::PathBuf> {
-    let rest = uri.strip_prefix("file:")?;
+    let scheme = uri.get(..5)?;
+    if !scheme.eq_ignore_ascii_case("file:") {
+        return None;
+    }
+    let rest = &uri[5..];
     let path = if let Some(r) = rest.strip_prefix("//") {
         // An authority: empty or localhost.
         let slash = r.find('/')?;
-        match &r[..slash] {
-            "" | "localhost" => &r[slash..],
-            _ => return None,
+        let host = &r[..slash];
+        if host.is_empty() || host.eq_ignore_ascii_case("localhost") {
+            &r[slash..]
+        } else {
+            return None;
         }
     } else {
         rest

@@ -252,25 +252,56 @@ impl Parameters {
         Ok(())
     }
 
-    /// The blade file named by `blade.properties`, resolved: an absolute path as it is, a
-    /// relative one against [`Parameters::resource_dir`] (the FMU's `resources/`), else
-    /// against the working directory.
-    pub fn blade_path(&self) -> Option<std::path::PathBuf> {
-        self.resource_path(&self.blade_properties)
+    /// The blade file named by `blade.properties`, resolved by [`Parameters::resource_path`].
+    ///
+    /// # Errors
+    /// A relative name that climbs out of the FMU's `resources/`, naming the parameter.
+    pub fn blade_path(&self) -> Result<Option<std::path::PathBuf>, ModelError> {
+        self.resource_path("blade.properties", &self.blade_properties)
     }
 
-    /// A file parameter's path: None when empty; absolute as it is; relative against
-    /// [`Parameters::resource_dir`] (the FMU's `resources/`), else the working directory.
-    fn resource_path(&self, name: &str) -> Option<std::path::PathBuf> {
+    /// The path of file parameter `param` set to `name`: None when empty; an absolute path as
+    /// it is; a relative one against [`Parameters::resource_dir`] (the FMU's `resources/`,
+    /// from fmi2Instantiate's `fmuResourceLocation`) when there is one, else against the
+    /// process's working directory (a NULL, empty or non-`file:` resource location, the C
+    /// API). Under `resources/` a relative name may not leave it: a `..` component that
+    /// climbs above `resources/` is refused (counted on the name alone, as RFC 3986 §5.2.4
+    /// removes dot segments; symlinks inside `resources/` are followed as the file system
+    /// resolves them). `docs/INTERFACE.md`, "File parameters".
+    ///
+    /// # Errors
+    /// A relative name that climbs out of `resources/`, naming `param` and the name.
+    pub fn resource_path(
+        &self,
+        param: &str,
+        name: &str,
+    ) -> Result<Option<std::path::PathBuf>, ModelError> {
+        use std::path::Component;
         let name = name.trim();
         if name.is_empty() {
-            return None;
+            return Ok(None);
         }
         let path = std::path::Path::new(name);
-        Some(match &self.resource_dir {
-            Some(dir) if path.is_relative() => dir.join(path),
-            _ => path.to_path_buf(),
-        })
+        let Some(dir) = self.resource_dir.as_ref().filter(|_| path.is_relative()) else {
+            return Ok(Some(path.to_path_buf()));
+        };
+        let mut depth = 0usize;
+        for c in path.components() {
+            match c {
+                Component::Normal(_) => depth += 1,
+                Component::CurDir => {}
+                Component::ParentDir if depth > 0 => depth -= 1,
+                // A `..` at the top of resources/ (prefixes and roots make a path absolute).
+                _ => {
+                    return Err(ModelError(format!(
+                        "{param} = \"{name}\": a relative file name is read from the FMU's \
+                         resources/ folder and may not climb out of it with '..'; give a \
+                         name inside resources/ or an absolute path"
+                    )));
+                }
+            }
+        }
+        Ok(Some(dir.join(path)))
     }
 
     /// Loads `blade.properties` (if set) and applies what a BModes main file gives — rotor
@@ -295,7 +326,7 @@ impl Parameters {
             };
             return Ok((p, Some(Arc::new(file))));
         }
-        let Some(path) = self.blade_path() else {
+        let Some(path) = self.blade_path()? else {
             return Ok((self.clone(), None));
         };
         let file = crate::blade::load_with_sections(&path, &self.section).map_err(|e| {
@@ -426,16 +457,17 @@ impl Parameters {
         )
     }
 
-    /// The airfoil table of `aero.airfoil_table`, resolved like `blade.properties` (absolute,
-    /// or relative to the FMU's `resources/`, else to the working directory); None when empty.
+    /// The airfoil table of `aero.airfoil_table`, resolved like `blade.properties`
+    /// ([`Parameters::resource_path`]); None when empty.
     ///
     /// # Errors
-    /// The table's own error (file, line, column, value), named by the parameter.
+    /// The table's own error (file, line, column, value), or a name climbing out of
+    /// `resources/`, named by the parameter.
     pub fn airfoil_table(
         &self,
     ) -> Result<Option<Arc<crate::aero::table::AirfoilTable>>, ModelError> {
         let name = self.flight.airfoil_table.trim();
-        let Some(path) = self.resource_path(name) else {
+        let Some(path) = self.resource_path("aero.airfoil_table", name)? else {
             return Ok(None);
         };
         crate::aero::table::AirfoilTable::read(&path)
