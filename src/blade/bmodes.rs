@@ -21,7 +21,7 @@
 
 use super::error::BladeFileError;
 use super::table::{BladeTable, Field, Station};
-use super::text::{Cells, Ctx, Cursor, Reader, Tok, blank_station, lines, real, tokens};
+use super::text::{Cells, Ctx, Cursor, Reader, Tok, blank_station, lines, real, short, tokens};
 use super::{BladeFile, Format};
 use std::path::{Path, PathBuf};
 
@@ -61,14 +61,43 @@ pub struct BmodesMain {
     pub precone: f64,
     /// rad (`bl_thp`).
     pub pitch: f64,
-    /// 1 cantilevered, 2 free-free, 3 axial and torsion constrained only, 4 pinned-free.
+    /// BModes' root condition: always 1, cantilevered (the root clamped in all six degrees of
+    /// freedom, the one condition the finite elements have); 2 free-free, 3 axial and
+    /// torsion constrained only and 4 pinned-free are refused when read.
     pub hub_conn: u8,
     pub tip: TipMass,
     /// Element boundaries as span fractions (`el_loc`, nselt + 1 values from 0 to 1).
     pub element_boundaries: Vec<f64>,
     /// The section file, resolved against the `.bmi`'s folder.
     pub section_file: PathBuf,
+    /// Where the values the model takes over stand in the file: a check the model makes on
+    /// one of them later names the file's field and position ([`Origin`]).
+    pub origins: Vec<Origin>,
 }
+
+/// A value of the main input as the file gives it: its field (`rot_rpm`, `precone`, ...),
+/// its text and the 1-based line and column of the token.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Origin {
+    pub field: &'static str,
+    pub text: String,
+    pub line: usize,
+    pub column: usize,
+}
+
+impl BmodesMain {
+    /// Where `field` stands in the file (None for a field not recorded).
+    pub fn origin(&self, field: &str) -> Option<&Origin> {
+        self.origins.iter().find(|o| o.field == field)
+    }
+}
+
+/// The fastest blade tip accepted, m/s: Ω·radius from `rot_rpm`, `rpm_mult` and `radius`.
+/// 1000 m/s is about Mach 3 at sea level; helicopter rotor tips run near Mach 0.65 and wind
+/// turbine tips near 80–100 m/s, so no rotor blade comes close. Far beyond it the rotation
+/// terms swamp the elastic stiffness and the structure model fails without pointing at the
+/// file's value.
+pub const MAX_TIP_SPEED: f64 = 1000.0;
 
 /// The ten property multipliers, in file order.
 pub(crate) struct Multipliers(pub [f64; 10]);
@@ -266,8 +295,23 @@ pub(crate) fn parse_main(
         beam_type == 1,
         format!("beam_type = {beam_type}: only blades (1) are read, not towers (2)"),
     )?;
-    let (rpm, t) = cur.real("rot_rpm")?;
-    check(ctx, &t, rpm >= 0.0, format!("rot_rpm = {rpm} must be >= 0"))?;
+    let mut origins = Vec::new();
+    let mut keep = |field: &'static str, t: &Tok| {
+        origins.push(Origin {
+            field,
+            text: t.text.to_string(),
+            line: t.line,
+            column: t.column,
+        })
+    };
+    let (rpm, rpm_tok) = cur.real("rot_rpm")?;
+    keep("rot_rpm", &rpm_tok);
+    check(
+        ctx,
+        &rpm_tok,
+        rpm >= 0.0,
+        format!("rot_rpm = {} must be >= 0", short(rpm)),
+    )?;
     let (rpm_mult, t) = cur.real("rpm_mult")?;
     check(
         ctx,
@@ -276,27 +320,68 @@ pub(crate) fn parse_main(
         format!("rpm_mult = {rpm_mult} must be >= 0"),
     )?;
     let (radius, t) = cur.real("radius")?;
+    keep("radius", &t);
     check(
         ctx,
         &t,
         radius > 0.0,
         format!("radius = {radius} must be > 0"),
     )?;
+    let tip_speed = rpm * rpm_mult * std::f64::consts::TAU / 60.0 * radius;
+    check(
+        ctx,
+        &rpm_tok,
+        tip_speed <= MAX_TIP_SPEED,
+        format!(
+            "rot_rpm = {} (x rpm_mult = {}) turns the tip (radius = {}) at {} m/s, beyond \
+             the {MAX_TIP_SPEED} m/s (about Mach 3) of any rotor blade",
+            short(rpm),
+            short(rpm_mult),
+            short(radius),
+            short(tip_speed)
+        ),
+    )?;
     let (hub_radius, t) = cur.real("hub_rad")?;
+    keep("hub_rad", &t);
     check(
         ctx,
         &t,
         (0.0..radius).contains(&hub_radius),
         format!("hub_rad = {hub_radius} must be >= 0 and below radius = {radius}"),
     )?;
-    let (precone, _) = cur.real("precone")?;
-    let (pitch, _) = cur.real("bl_thp")?;
-    let (hub_conn, t) = cur.real("hub_conn")?;
+    let (precone, t) = cur.real("precone")?;
+    keep("precone", &t);
+    // The model's precone range, (−90°, 90°) exclusive: at ±90° the blade lies along the
+    // shaft.
     check(
         ctx,
         &t,
-        [1.0, 2.0, 3.0, 4.0].contains(&hub_conn),
-        format!("hub_conn = {hub_conn} must be 1, 2, 3 or 4"),
+        precone.abs() < 90.0,
+        format!(
+            "precone = {} deg must lie strictly within (-90, 90) deg",
+            short(precone)
+        ),
+    )?;
+    let (pitch, t) = cur.real("bl_thp")?;
+    keep("bl_thp", &t);
+    let (hub_conn, t) = cur.real("hub_conn")?;
+    let other = match hub_conn {
+        2.0 => Some(" (2 = free-free)"),
+        3.0 => Some(" (3 = axial and torsion constrained only)"),
+        4.0 => Some(" (4 = pinned-free)"),
+        _ => None,
+    };
+    check(
+        ctx,
+        &t,
+        hub_conn == 1.0,
+        format!(
+            "hub_conn = {}{}: only hub_conn = 1 (cantilevered: the root clamped in all six \
+             degrees of freedom) is supported; other root conditions would be computed as \
+             cantilevered",
+            short(hub_conn),
+            other.unwrap_or(" (BModes knows 1 to 4)")
+        ),
     )?;
     cur.first("modepr")?;
     cur.first("TabDelim")?;
@@ -310,6 +395,7 @@ pub(crate) fn parse_main(
     ];
     for (k, name) in names.iter().enumerate() {
         let (v, t) = cur.real(name)?;
+        keep(name, &t);
         let nonneg = matches!(k, 0 | 3 | 4 | 5);
         check(
             ctx,
@@ -408,6 +494,7 @@ pub(crate) fn parse_main(
             },
             element_boundaries: bounds,
             section_file,
+            origins,
         }),
     })
 }

@@ -17,7 +17,7 @@ pub mod sections;
 mod table;
 mod text;
 
-pub use bmodes::{BmodesMain, TipMass};
+pub use bmodes::{BmodesMain, MAX_TIP_SPEED, Origin, TipMass};
 pub use error::{BladeFileError, TableError};
 pub use table::{BeamSection, BladeTable, Columns, END_TOLERANCE, Field, Station};
 pub use text::Reader;

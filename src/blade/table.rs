@@ -125,6 +125,39 @@ pub const END_TOLERANCE: f64 = 1e-9;
 /// The smallest spacing of two stations, as a span fraction.
 pub const MIN_STATION_SPACING: f64 = 1e-6;
 
+/// The physically meaningful range of a field, `(lowest, highest)` of its magnitude (0 and
+/// negative values keep their own rules in [`BladeTable::new`]): generous bounds around
+/// every blade there is, so that a mistyped exponent (`1e300` for `1e3`) is refused at its
+/// cell instead of overflowing the finite elements into a failed eigen solve.
+/// - mass per length, kg/m: 1e-6 to 1e6. The NREL 5 MW blade's root, 679 kg/m
+///   (`tests/data/blades/nrel5mw_elastodyn`, Jonkman et al., NREL/TP-500-38060, 2009),
+///   is among the heaviest sections of any blade; a model rotor's is grams per metre;
+/// - bending and torsion stiffness, N m², and axial stiffness, N: 1e-6 to 1e20. That root's
+///   flap stiffness is 1.8e10 N m², a steel tower's base about 5e11 N m²; files mark a
+///   direction they hold rigid by a stiffness far above the real one (the pyBModes NREL 5 MW
+///   blade: axial 1e6 times the flap stiffness, 1.8e16 N), which the bound leaves room for;
+/// - mass moments of inertia per length, kg m: at most 1e6 (0 allowed);
+/// - chordwise offsets, m: at most 1e3 in magnitude (no section is a kilometre wide);
+/// - twists, rad: at most π in magnitude (±180°).
+pub fn range(field: Field) -> (f64, f64) {
+    match field {
+        Field::Mass => (1e-6, 1e6),
+        Field::FlapStiffness
+        | Field::LagStiffness
+        | Field::TorsionStiffness
+        | Field::AxialStiffness => (1e-6, 1e20),
+        Field::FlapInertia | Field::LagInertia => (0.0, 1e6),
+        Field::CgOffset | Field::ScOffset | Field::TcOffset => (0.0, 1e3),
+        Field::StructuralTwist | Field::InertiaTwist => (0.0, std::f64::consts::PI),
+        Field::SpanFraction => (0.0, f64::INFINITY),
+    }
+}
+
+/// `v` for a message: short (at most 6 significant digits), never hundreds of digits.
+fn short(v: f64) -> String {
+    super::text::short(v)
+}
+
 /// A validated blade table: ≥ 2 stations, the first at 0, the last at 1, strictly increasing,
 /// every value finite, mass and flap/lag stiffness > 0, torsion (axial) stiffness > 0 when
 /// `has_torsion` (`has_axial`) and 0 otherwise, inertias ≥ 0.
@@ -229,7 +262,37 @@ impl BladeTable {
                         Some(false) => "must be 0 when the table has no such column",
                         None => "must be >= 0",
                     };
-                    return Err(err(i, f, v, format!("{} = {v} {rule}", f.name())));
+                    return Err(err(i, f, v, format!("{} = {} {rule}", f.name(), short(v))));
+                }
+                let (low, high) = range(f);
+                if v != 0.0 && !(low..=high).contains(&v.abs()) {
+                    let unit = match f {
+                        Field::Mass => " kg/m",
+                        Field::FlapStiffness | Field::LagStiffness | Field::TorsionStiffness => {
+                            " N m^2"
+                        }
+                        Field::AxialStiffness => " N",
+                        Field::FlapInertia | Field::LagInertia => " kg m",
+                        Field::CgOffset | Field::ScOffset | Field::TcOffset => " m",
+                        Field::StructuralTwist | Field::InertiaTwist => " rad",
+                        Field::SpanFraction => "",
+                    };
+                    let bound = if low > 0.0 {
+                        format!("between {} and {}{unit}", short(low), short(high))
+                    } else {
+                        format!("at most {}{unit} in magnitude", short(high))
+                    };
+                    return Err(err(
+                        i,
+                        f,
+                        v,
+                        format!(
+                            "{} = {}{unit} is outside the physically meaningful range: it must \
+                             be {bound}",
+                            f.name(),
+                            short(v)
+                        ),
+                    ));
                 }
             }
         }

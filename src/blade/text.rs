@@ -104,6 +104,24 @@ pub(crate) fn real(ctx: &Ctx, t: &Tok, name: &str) -> Result<f64, BladeFileError
     }
 }
 
+/// `v` for a message in a short form: as Rust prints it when that is at most 12 characters
+/// and `v` is 0 or at least 1e-4 in magnitude (`60`, `0.25`, `-771880000`), else in exponent
+/// form with at most 6 significant digits (`1e300`, `1e-6`, `3.31155e7`), never the hundreds
+/// of digits a large f64 prints as.
+pub(crate) fn short(v: f64) -> String {
+    let plain = v.to_string();
+    if plain.len() <= 12 && (v == 0.0 || v.abs() >= 1e-4) {
+        return plain;
+    }
+    let e = format!("{v:.5e}");
+    match e.split_once('e') {
+        Some((m, x)) if m.contains('.') => {
+            format!("{}e{x}", m.trim_end_matches('0').trim_end_matches('.'))
+        }
+        _ => e,
+    }
+}
+
 /// A whole number (`21`, `+3`); the message names `name` and the text.
 pub(crate) fn int(ctx: &Ctx, t: &Tok, name: &str) -> Result<i64, BladeFileError> {
     t.text

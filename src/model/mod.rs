@@ -410,7 +410,14 @@ impl Model {
             // Still reported, when it can be solved, so a user of `fixed` sees what trim needs.
             PitchMode::Fixed => (trim.unwrap_or(f64::NAN), params.pitch_base),
         };
-        let fe = params.fe_model(&section, blade, params.omega, base_pitch)?;
+        // A failure of a blade file's structure names the file.
+        let traced = |e: ModelError| match blade {
+            Some(file) => params.with_blade_context(file, e),
+            None => e,
+        };
+        let fe = params
+            .fe_model(&section, blade, params.omega, base_pitch)
+            .map_err(traced)?;
         if params.modes as usize > fe.n_dofs() {
             return Err(ModelError(format!(
                 "solver.modes = {}: more than the {} degrees of freedom of {} elements",
@@ -423,7 +430,7 @@ impl Model {
         // rest of the reported ones are solved when first read ([`Model::reported_modes`],
         // issue 14).
         let fe = Arc::new(fe);
-        let modes = shared::modes(&fe, params.modes as usize)?;
+        let modes = shared::modes(&fe, params.modes as usize).map_err(|e| traced(e.into()))?;
         let derived = Derived {
             section,
             paper,

@@ -4,7 +4,7 @@
 
 use super::{FlightParameters, ModelError, RootKind, check, variables};
 use crate::aero::{self, BladeElement};
-use crate::blade::{BladeFile, BladeTable, Format, TipMass};
+use crate::blade::{BladeFile, BladeTable, BmodesMain, Format, TipMass};
 use crate::section::{SectionInputs, SectionProperties};
 use crate::structure::closed_form::{ClosedFormBeam, PaperFrequencies};
 use crate::structure::fem::{
@@ -341,31 +341,101 @@ impl Parameters {
             return Ok((p, Some(Arc::new(file))));
         }
         p.blade_applied = true;
+        let mut taken: Vec<&Take> = Vec::new();
         if let Some(m) = &file.main {
-            if p.omega == d.omega {
-                p.omega = m.rotor_speed;
-            }
-            if p.root_offset == d.root_offset {
-                p.root_offset = m.hub_radius;
-            }
-            if p.length == d.length {
-                p.length = m.radius - m.hub_radius;
-            }
-            if p.precone == d.precone {
-                p.precone = m.precone;
-            }
-            if p.pitch_base == d.pitch_base {
-                p.pitch_base = m.pitch;
-            }
-            if p.tip == d.tip {
-                p.tip = m.tip;
-            }
+            taken = FROM_BMI.iter().filter(|t| (t.2)(&mut p, &d, m)).collect();
         }
         if p.pitch_mode == d.pitch_mode {
             p.pitch_mode = PitchMode::Fixed;
         }
+        if let (Err(e), Some(m)) = (p.validate(), &file.main) {
+            return Err(self.blame_bmi(&path, m, &taken, e));
+        }
         p.validate()?;
         Ok((p, Some(Arc::new(file))))
+    }
+
+    /// The error of a check that failed on a value a `.bmi` gave (`taken`: what was taken
+    /// over): the file, line and column of the file's field, its text and the rule, since
+    /// the user set none of the parameters involved. Each taken value is tried alone on
+    /// these parameters to find the one the check refuses; when only their combination
+    /// fails, every taken field is listed.
+    fn blame_bmi(
+        &self,
+        path: &std::path::Path,
+        m: &BmodesMain,
+        taken: &[&Take],
+        e: ModelError,
+    ) -> ModelError {
+        if let Err(own) = self.validate() {
+            return own;
+        }
+        let d = Parameters::default();
+        let file = format!("blade.properties = \"{}\"", self.blade_properties);
+        let at = |field: &str| {
+            m.origin(field).map_or_else(
+                || format!("{}: {field}", path.display()),
+                |o| {
+                    format!(
+                        "{}:{}:{}: {field} = {}",
+                        path.display(),
+                        o.line,
+                        o.column,
+                        o.text
+                    )
+                },
+            )
+        };
+        for (param, fields, apply) in taken {
+            let mut q = self.clone();
+            apply(&mut q, &d, m);
+            if let Err(alone) = q.validate() {
+                // `check`'s form is "name = value: rule".
+                let rule = alone
+                    .0
+                    .strip_prefix(*param)
+                    .and_then(|r| r.split_once(": "))
+                    .map_or(alone.0.as_str(), |(_, rule)| rule);
+                return ModelError(format!(
+                    "{file}: {}: refused as the file's {param} (left at its default, so \
+                     taken from the file): {rule}",
+                    fields.iter().map(|f| at(f)).collect::<Vec<_>>().join(", ")
+                ));
+            }
+        }
+        let all: Vec<String> = taken
+            .iter()
+            .flat_map(|t| t.1.iter())
+            .map(|f| at(f))
+            .collect();
+        ModelError(format!(
+            "{file}: with the values taken from the file ({}): {e}",
+            all.join("; ")
+        ))
+    }
+
+    /// `e`, a failure of the structure built from a blade file, with the file it came from
+    /// (and, for a `.bmi`, the rotor speed the file gave), so that a value of the file that
+    /// the range checks let through is still traced to the file.
+    pub(crate) fn with_blade_context(&self, file: &BladeFile, e: ModelError) -> ModelError {
+        if file.format == Format::Arrays {
+            return e;
+        }
+        let speed = file
+            .main
+            .as_ref()
+            .filter(|m| self.omega == m.rotor_speed)
+            .and_then(|m| m.origin("rot_rpm"))
+            .map_or(String::new(), |o| {
+                format!(
+                    "; its rot_rpm = {} (line {}, column {}) sets rotor.omega = {:e} rad/s",
+                    o.text, o.line, o.column, self.omega
+                )
+            });
+        ModelError(format!(
+            "{e} (the blade of blade.properties = \"{}\"{speed}; check the file's values)",
+            self.blade_properties
+        ))
     }
 
     /// The coupled beam of a real blade at rotor speed `omega` and pitch `pitch`. The mesh:
@@ -534,3 +604,44 @@ impl Parameters {
         }
     }
 }
+
+/// A value a `.bmi` gives: the parameter, the file's fields it comes from, and the taking
+/// over (true when the parameter was at its default `d` and now holds the file's value).
+type Take = (
+    &'static str,
+    &'static [&'static str],
+    fn(&mut Parameters, &Parameters, &BmodesMain) -> bool,
+);
+
+/// Sets `slot` to `v` when it holds `default`.
+fn take<T: PartialEq>(slot: &mut T, default: T, v: T) -> bool {
+    let at_default = *slot == default;
+    if at_default {
+        *slot = v;
+    }
+    at_default
+}
+
+/// What a `.bmi` gives the parameters left at their defaults ([`Parameters::with_blade_file`]).
+const FROM_BMI: [Take; 6] = [
+    ("rotor.omega", &["rot_rpm", "rpm_mult"], |p, d, m| {
+        take(&mut p.omega, d.omega, m.rotor_speed)
+    }),
+    ("blade.root_offset", &["hub_rad"], |p, d, m| {
+        take(&mut p.root_offset, d.root_offset, m.hub_radius)
+    }),
+    ("blade.length", &["radius", "hub_rad"], |p, d, m| {
+        take(&mut p.length, d.length, m.radius - m.hub_radius)
+    }),
+    ("rotor.precone", &["precone"], |p, d, m| {
+        take(&mut p.precone, d.precone, m.precone)
+    }),
+    ("rotor.pitch_base", &["bl_thp"], |p, d, m| {
+        take(&mut p.pitch_base, d.pitch_base, m.pitch)
+    }),
+    (
+        "blade.tip_mass",
+        &["tip_mass", "cm_loc", "ixx_tip", "iyy_tip", "izz_tip"],
+        |p, d, m| take(&mut p.tip, d.tip, m.tip),
+    ),
+];
