@@ -256,7 +256,6 @@ def test_a_relative_name_may_not_climb_out_of_resources(lib, param, name):
             refused_at_init(inst, param, name, "resources/", "'..'")
             # A `..` that stays inside resources/ is fine.
             inside = "blades/../" + src
-            assert inst.set_string(param, inside) == OK
             assert inst.reset() == OK
             inst.configure()
             assert inst.set_string(param, inside) == OK
