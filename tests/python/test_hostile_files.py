@@ -281,3 +281,31 @@ def test_without_a_resource_location_relative_names_are_read_from_the_working_di
             inst.initialize()
 
     run()
+
+
+# ---- blade-file values through the FMU ---------------------------------------------------------
+
+@pytest.mark.parametrize("line, old, new, fragments", [
+    (13, "1 ", "2 ", ("hub_conn = 2", "free-free", "only hub_conn = 1")),
+    (11, "0.  ", "90. ", ("precone = 90", "(-90, 90) deg")),
+    (7, "57.295780", "1e7", ("rot_rpm = 10000000", "m/s")),
+    (12, "0.  ", "30. ", ("bl_thp = 30.", "0.35 rad")),
+])
+def test_a_bmi_value_is_refused_at_its_line_and_the_instance_recovers(lib, tmp_path, line, old,
+                                                                       new, fragments):
+    @guarded()
+    def run():
+        src = os.path.join(_resources(lib), "blades", "pybmodes_03_rotating_uniform_blade")
+        for f in os.listdir(src):
+            shutil.copy(os.path.join(src, f), tmp_path)
+        bmi = tmp_path / "rotating_blade.bmi"
+        lines = bmi.read_text().split("\n")
+        assert old in lines[line - 1], lines[line - 1]
+        lines[line - 1] = lines[line - 1].replace(old, new, 1)
+        bmi.write_text("\n".join(lines))
+        with Instance(lib) as inst:
+            text = refused_at_init(inst, "blade.properties", str(bmi), f"{bmi}:{line}:1",
+                                   *fragments)
+            assert "rotor.precone =" not in text and "definite" not in text, text
+
+    run()
