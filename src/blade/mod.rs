@@ -23,6 +23,7 @@ pub use table::{BeamSection, BladeTable, Columns, END_TOLERANCE, Field, Station}
 pub use text::Reader;
 
 use std::path::Path;
+pub(crate) use text::short;
 use text::{Ctx, lines, tokens};
 
 /// The file formats [`load`] recognises (from the content, not the name).

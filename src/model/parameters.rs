@@ -428,8 +428,11 @@ impl Parameters {
             .and_then(|m| m.origin("rot_rpm"))
             .map_or(String::new(), |o| {
                 format!(
-                    "; its rot_rpm = {} (line {}, column {}) sets rotor.omega = {:e} rad/s",
-                    o.text, o.line, o.column, self.omega
+                    "; its rot_rpm = {} (line {}, column {}) sets rotor.omega = {} rad/s",
+                    o.text,
+                    o.line,
+                    o.column,
+                    crate::blade::short(self.omega)
                 )
             });
         ModelError(format!(
@@ -645,3 +648,39 @@ const FROM_BMI: [Take; 6] = [
         |p, d, m| take(&mut p.tip, d.tip, m.tip),
     ),
 ];
+
+#[cfg(test)]
+mod blade_context_tests {
+    use super::*;
+
+    /// A structure failure of a `.bmi`'s blade names the file and the `rot_rpm` that set the
+    /// rotor speed (line 7 of the test file); a table given as arrays has no file to name.
+    #[test]
+    fn a_structure_failure_names_the_blade_file_and_its_rotor_speed() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/data/blades/pybmodes_03_rotating_uniform_blade/rotating_blade.bmi");
+        let file = crate::blade::load(&path).expect("the test file");
+        let m = file.main.as_ref().expect("a .bmi");
+        let p = Parameters {
+            blade_properties: path.display().to_string(),
+            omega: m.rotor_speed,
+            ..Parameters::default()
+        };
+        let e = p.with_blade_context(&file, ModelError("solve failed".into()));
+        for w in [
+            "solve failed",
+            "blade.properties",
+            "rotating_blade.bmi",
+            "rot_rpm = 57.295780 (line 7, column 1)",
+            "rotor.omega = 6e0 rad/s",
+        ] {
+            assert!(e.0.contains(w), "'{w}' not in: {e}");
+        }
+        let arrays = BladeFile {
+            format: Format::Arrays,
+            ..file
+        };
+        let e = p.with_blade_context(&arrays, ModelError("solve failed".into()));
+        assert_eq!(e.0, "solve failed");
+    }
+}
