@@ -141,9 +141,11 @@ pub struct AirfoilTable {
 
 impl AirfoilTable {
     /// Reads a C81 or CSV table from `path` (the format from the content, see the module
-    /// documentation). Errors name the path, line and column.
+    /// documentation) through [`crate::files::read`]: a regular file of at most
+    /// [`crate::files::MAX_FILE_BYTES`], never a device, FIFO or directory. Errors name the
+    /// path, line and column.
     pub fn read(path: &Path) -> Result<AirfoilTable, TableError> {
-        Self::read_via(path, &mut |p| std::fs::read(p))
+        Self::read_via(path, &mut crate::files::read)
     }
 
     /// As [`AirfoilTable::read`], the bytes read through `read` (a caller that records what

@@ -5,7 +5,7 @@
 use super::sources::{AIRFOIL_TABLE, BLADE_FILE, SourceFile};
 use super::{FlightParameters, ModelError, RootKind, check, variables};
 use crate::aero::{self, BladeElement};
-use crate::blade::{BladeFile, BladeTable, Format, TipMass};
+use crate::blade::{BladeFile, BladeTable, BmodesMain, Format, TipMass};
 use crate::section::{SectionInputs, SectionProperties};
 use crate::structure::closed_form::{ClosedFormBeam, PaperFrequencies};
 use crate::structure::fem::{
@@ -258,37 +258,76 @@ impl Parameters {
         Ok(())
     }
 
-    /// The blade file named by `blade.properties`, resolved: an absolute path as it is, a
-    /// relative one against [`Parameters::resource_dir`] (the FMU's `resources/`), else
-    /// against the working directory.
-    pub fn blade_path(&self) -> Option<std::path::PathBuf> {
-        self.resource_path(&self.blade_properties)
+    /// The blade file named by `blade.properties`, resolved by [`Parameters::resource_path`].
+    ///
+    /// # Errors
+    /// A relative name that climbs out of the FMU's `resources/`, naming the parameter.
+    pub fn blade_path(&self) -> Result<Option<std::path::PathBuf>, ModelError> {
+        self.resource_path("blade.properties", &self.blade_properties)
     }
 
     /// The path the file parameter `parameter` (`blade.properties`, `aero.airfoil_table`)
     /// names, resolved as the model reads it, and its value; None for another name or an
     /// empty value.
-    pub fn file_parameter(&self, parameter: &str) -> Option<(std::path::PathBuf, &str)> {
+    ///
+    /// # Errors
+    /// A relative name that climbs out of `resources/` ([`Parameters::resource_path`]).
+    pub fn file_parameter(
+        &self,
+        parameter: &str,
+    ) -> Result<Option<(std::path::PathBuf, &str)>, ModelError> {
         let value = match parameter {
             BLADE_FILE => &self.blade_properties,
             AIRFOIL_TABLE => &self.flight.airfoil_table,
-            _ => return None,
+            _ => return Ok(None),
         };
-        Some((self.resource_path(value)?, value.as_str()))
+        Ok(self
+            .resource_path(parameter, value)?
+            .map(|p| (p, value.as_str())))
     }
 
-    /// A file parameter's path: None when empty; absolute as it is; relative against
-    /// [`Parameters::resource_dir`] (the FMU's `resources/`), else the working directory.
-    fn resource_path(&self, name: &str) -> Option<std::path::PathBuf> {
+    /// The path of file parameter `param` set to `name`: None when empty; an absolute path as
+    /// it is; a relative one against [`Parameters::resource_dir`] (the FMU's `resources/`,
+    /// from fmi2Instantiate's `fmuResourceLocation`) when there is one, else against the
+    /// process's working directory (a NULL, empty or non-`file:` resource location, the C
+    /// API). Under `resources/` a relative name may not leave it: a `..` component that
+    /// climbs above `resources/` is refused (counted on the name alone, as RFC 3986 §5.2.4
+    /// removes dot segments; symlinks inside `resources/` are followed as the file system
+    /// resolves them). `docs/INTERFACE.md`, "File parameters".
+    ///
+    /// # Errors
+    /// A relative name that climbs out of `resources/`, naming `param` and the name.
+    pub fn resource_path(
+        &self,
+        param: &str,
+        name: &str,
+    ) -> Result<Option<std::path::PathBuf>, ModelError> {
+        use std::path::Component;
         let name = name.trim();
         if name.is_empty() {
-            return None;
+            return Ok(None);
         }
         let path = std::path::Path::new(name);
-        Some(match &self.resource_dir {
-            Some(dir) if path.is_relative() => dir.join(path),
-            _ => path.to_path_buf(),
-        })
+        let Some(dir) = self.resource_dir.as_ref().filter(|_| path.is_relative()) else {
+            return Ok(Some(path.to_path_buf()));
+        };
+        let mut depth = 0usize;
+        for c in path.components() {
+            match c {
+                Component::Normal(_) => depth += 1,
+                Component::CurDir => {}
+                Component::ParentDir if depth > 0 => depth -= 1,
+                // A `..` at the top of resources/ (prefixes and roots make a path absolute).
+                _ => {
+                    return Err(ModelError(format!(
+                        "{param} = \"{name}\": a relative file name is read from the FMU's \
+                         resources/ folder and may not climb out of it with '..'; give a \
+                         name inside resources/ or an absolute path"
+                    )));
+                }
+            }
+        }
+        Ok(Some(dir.join(path)))
     }
 
     /// Loads `blade.properties` (if set) and applies what a BModes main file gives — rotor
@@ -322,7 +361,7 @@ impl Parameters {
             };
             return Ok((p, Some(Arc::new(file))));
         }
-        let Some(path) = self.blade_path() else {
+        let Some(path) = self.blade_path()? else {
             return Ok((self.clone(), None));
         };
         let mut read = SourceFile::recorder(BLADE_FILE, sources, crate::blade::read_file);
@@ -339,31 +378,104 @@ impl Parameters {
             return Ok((p, Some(Arc::new(file))));
         }
         p.blade_applied = true;
+        let mut taken: Vec<&Take> = Vec::new();
         if let Some(m) = &file.main {
-            if p.omega == d.omega {
-                p.omega = m.rotor_speed;
-            }
-            if p.root_offset == d.root_offset {
-                p.root_offset = m.hub_radius;
-            }
-            if p.length == d.length {
-                p.length = m.radius - m.hub_radius;
-            }
-            if p.precone == d.precone {
-                p.precone = m.precone;
-            }
-            if p.pitch_base == d.pitch_base {
-                p.pitch_base = m.pitch;
-            }
-            if p.tip == d.tip {
-                p.tip = m.tip;
-            }
+            taken = FROM_BMI.iter().filter(|t| (t.2)(&mut p, &d, m)).collect();
         }
         if p.pitch_mode == d.pitch_mode {
             p.pitch_mode = PitchMode::Fixed;
         }
+        if let (Err(e), Some(m)) = (p.validate(), &file.main) {
+            return Err(self.blame_bmi(&path, m, &taken, e));
+        }
         p.validate()?;
         Ok((p, Some(Arc::new(file))))
+    }
+
+    /// The error of a check that failed on a value a `.bmi` gave (`taken`: what was taken
+    /// over): the file, line and column of the file's field, its text and the rule, since
+    /// the user set none of the parameters involved. Each taken value is tried alone on
+    /// these parameters to find the one the check refuses; when only their combination
+    /// fails, every taken field is listed.
+    fn blame_bmi(
+        &self,
+        path: &std::path::Path,
+        m: &BmodesMain,
+        taken: &[&Take],
+        e: ModelError,
+    ) -> ModelError {
+        if let Err(own) = self.validate() {
+            return own;
+        }
+        let d = Parameters::default();
+        let file = format!("blade.properties = \"{}\"", self.blade_properties);
+        let at = |field: &str| {
+            m.origin(field).map_or_else(
+                || format!("{}: {field}", path.display()),
+                |o| {
+                    format!(
+                        "{}:{}:{}: {field} = {}",
+                        path.display(),
+                        o.line,
+                        o.column,
+                        o.text
+                    )
+                },
+            )
+        };
+        for (param, fields, apply) in taken {
+            let mut q = self.clone();
+            apply(&mut q, &d, m);
+            if let Err(alone) = q.validate() {
+                // `check`'s form is "name = value: rule".
+                let rule = alone
+                    .0
+                    .strip_prefix(*param)
+                    .and_then(|r| r.split_once(": "))
+                    .map_or(alone.0.as_str(), |(_, rule)| rule);
+                return ModelError(format!(
+                    "{file}: {}: refused as the file's {param} (left at its default, so \
+                     taken from the file): {rule}",
+                    fields.iter().map(|f| at(f)).collect::<Vec<_>>().join(", ")
+                ));
+            }
+        }
+        let all: Vec<String> = taken
+            .iter()
+            .flat_map(|t| t.1.iter())
+            .map(|f| at(f))
+            .collect();
+        ModelError(format!(
+            "{file}: with the values taken from the file ({}): {e}",
+            all.join("; ")
+        ))
+    }
+
+    /// `e`, a failure of the structure built from a blade file, with the file it came from
+    /// (and, for a `.bmi`, the rotor speed the file gave), so that a value of the file that
+    /// the range checks let through is still traced to the file.
+    pub(crate) fn with_blade_context(&self, file: &BladeFile, e: ModelError) -> ModelError {
+        if file.format == Format::Arrays {
+            return e;
+        }
+        let speed = file
+            .main
+            .as_ref()
+            .filter(|m| self.omega == m.rotor_speed)
+            .and_then(|m| m.origin("rot_rpm"))
+            .map_or(String::new(), |o| {
+                format!(
+                    "; its rot_rpm = {} (line {}, column {}) sets rotor.omega = {} rad/s",
+                    o.text,
+                    o.line,
+                    o.column,
+                    crate::blade::short(self.omega)
+                )
+            });
+        ModelError(format!(
+            "{e} (the blade of blade.properties = \"{}\"{speed}; check the file's values)",
+            self.blade_properties
+        ))
     }
 
     /// The coupled beam of a real blade at rotor speed `omega` and pitch `pitch`. The mesh:
@@ -455,11 +567,12 @@ impl Parameters {
         )
     }
 
-    /// The airfoil table of `aero.airfoil_table`, resolved like `blade.properties` (absolute,
-    /// or relative to the FMU's `resources/`, else to the working directory); None when empty.
+    /// The airfoil table of `aero.airfoil_table`, resolved like `blade.properties`
+    /// ([`Parameters::resource_path`]); None when empty.
     ///
     /// # Errors
-    /// The table's own error (file, line, column, value), named by the parameter.
+    /// The table's own error (file, line, column, value), or a name climbing out of
+    /// `resources/`, named by the parameter.
     pub fn airfoil_table(
         &self,
     ) -> Result<Option<Arc<crate::aero::table::AirfoilTable>>, ModelError> {
@@ -473,10 +586,10 @@ impl Parameters {
         sources: &mut Vec<SourceFile>,
     ) -> Result<Option<Arc<crate::aero::table::AirfoilTable>>, ModelError> {
         let name = self.flight.airfoil_table.trim();
-        let Some(path) = self.resource_path(name) else {
+        let Some(path) = self.resource_path("aero.airfoil_table", name)? else {
             return Ok(None);
         };
-        let mut read = SourceFile::recorder(AIRFOIL_TABLE, sources, |p| std::fs::read(p));
+        let mut read = SourceFile::recorder(AIRFOIL_TABLE, sources, crate::files::read);
         crate::aero::table::AirfoilTable::read_via(&path, &mut read)
             .map(|t| Some(Arc::new(t)))
             .map_err(|e| ModelError(format!("aero.airfoil_table = \"{name}\": {e}")))
@@ -539,5 +652,82 @@ impl Parameters {
             length: self.length,
             root_offset: self.root_offset,
         }
+    }
+}
+
+/// A value a `.bmi` gives: the parameter, the file's fields it comes from, and the taking
+/// over (true when the parameter was at its default `d` and now holds the file's value).
+type Take = (
+    &'static str,
+    &'static [&'static str],
+    fn(&mut Parameters, &Parameters, &BmodesMain) -> bool,
+);
+
+/// Sets `slot` to `v` when it holds `default`.
+fn take<T: PartialEq>(slot: &mut T, default: T, v: T) -> bool {
+    let at_default = *slot == default;
+    if at_default {
+        *slot = v;
+    }
+    at_default
+}
+
+/// What a `.bmi` gives the parameters left at their defaults ([`Parameters::with_blade_file`]).
+const FROM_BMI: [Take; 6] = [
+    ("rotor.omega", &["rot_rpm", "rpm_mult"], |p, d, m| {
+        take(&mut p.omega, d.omega, m.rotor_speed)
+    }),
+    ("blade.root_offset", &["hub_rad"], |p, d, m| {
+        take(&mut p.root_offset, d.root_offset, m.hub_radius)
+    }),
+    ("blade.length", &["radius", "hub_rad"], |p, d, m| {
+        take(&mut p.length, d.length, m.radius - m.hub_radius)
+    }),
+    ("rotor.precone", &["precone"], |p, d, m| {
+        take(&mut p.precone, d.precone, m.precone)
+    }),
+    ("rotor.pitch_base", &["bl_thp"], |p, d, m| {
+        take(&mut p.pitch_base, d.pitch_base, m.pitch)
+    }),
+    (
+        "blade.tip_mass",
+        &["tip_mass", "cm_loc", "ixx_tip", "iyy_tip", "izz_tip"],
+        |p, d, m| take(&mut p.tip, d.tip, m.tip),
+    ),
+];
+
+#[cfg(test)]
+mod blade_context_tests {
+    use super::*;
+
+    /// A structure failure of a `.bmi`'s blade names the file and the `rot_rpm` that set the
+    /// rotor speed (line 7 of the test file); a table given as arrays has no file to name.
+    #[test]
+    fn a_structure_failure_names_the_blade_file_and_its_rotor_speed() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/data/blades/pybmodes_03_rotating_uniform_blade/rotating_blade.bmi");
+        let file = crate::blade::load(&path).expect("the test file");
+        let m = file.main.as_ref().expect("a .bmi");
+        let p = Parameters {
+            blade_properties: path.display().to_string(),
+            omega: m.rotor_speed,
+            ..Parameters::default()
+        };
+        let e = p.with_blade_context(&file, ModelError("solve failed".into()));
+        for w in [
+            "solve failed",
+            "blade.properties",
+            "rotating_blade.bmi",
+            "rot_rpm = 57.295780 (line 7, column 1)",
+            "rotor.omega = 6e0 rad/s",
+        ] {
+            assert!(e.0.contains(w), "'{w}' not in: {e}");
+        }
+        let arrays = BladeFile {
+            format: Format::Arrays,
+            ..file
+        };
+        let e = p.with_blade_context(&arrays, ModelError("solve failed".into()));
+        assert_eq!(e.0, "solve failed");
     }
 }

@@ -65,7 +65,7 @@ impl SourceFile {
 pub fn check_unchanged(params: &Parameters, saved: &[SourceFile]) -> Result<(), ModelError> {
     for (i, s) in saved.iter().enumerate() {
         let first = saved[..i].iter().all(|p| p.parameter != s.parameter);
-        let Some((named, value)) = params.file_parameter(&s.parameter) else {
+        let Some((named, value)) = params.file_parameter(&s.parameter)? else {
             return Err(ModelError(format!(
                 "FMU state: a file of \"{}\", which names no file",
                 s.parameter
@@ -95,6 +95,8 @@ impl Model {
             let value = self
                 .params
                 .file_parameter(&s.parameter)
+                .ok()
+                .flatten()
                 .map_or("", |(_, v)| v);
             match now.get(k) {
                 Some(n) if n.parameter == s.parameter && n.hash == s.hash => {}
@@ -109,6 +111,8 @@ impl Model {
                 extra.parameter,
                 self.params
                     .file_parameter(&extra.parameter)
+                    .ok()
+                    .flatten()
                     .map_or("", |(_, v)| v),
                 extra.path.display()
             )));
