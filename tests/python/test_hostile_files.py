@@ -165,13 +165,17 @@ def test_a_file_parameter_that_is_not_a_bounded_regular_file_is_refused(lib, tmp
 
 def _crafted_state(lib, good, bad):
     """A serialized state of an initialized instance with `aero.airfoil_table = good`, the
-    name replaced by `bad` (same length) and the checksum made valid again."""
+    parameter's value replaced by `bad` (same length) and the checksum made valid again. The
+    value is the name's first occurrence (the parameters come first); the list of files read,
+    which follows, keeps the resolved path and its hash."""
     with Instance(lib) as inst:
         assert inst.set_string("aero.airfoil_table", good) == OK
         inst.initialize()
         blob = bytes(_serialized(inst))
-    assert blob.count(good.encode()) == 1
-    payload = blob[16:-8].replace(good.encode(), bad.encode())
+    payload = blob[16:-8]
+    assert struct.pack("<I", len(good)) + good.encode() in payload
+    payload = payload.replace(struct.pack("<I", len(good)) + good.encode(),
+                              struct.pack("<I", len(bad)) + bad.encode(), 1)
     return blob[:16] + payload + struct.pack("<Q", fnv1a(payload))
 
 
