@@ -17,12 +17,13 @@ pub mod sections;
 mod table;
 mod text;
 
-pub use bmodes::{BmodesMain, TipMass};
+pub use bmodes::{BmodesMain, MAX_TIP_SPEED, Origin, TipMass};
 pub use error::{BladeFileError, TableError};
 pub use table::{BeamSection, BladeTable, Columns, END_TOLERANCE, Field, Station};
 pub use text::Reader;
 
 use std::path::Path;
+pub(crate) use text::short;
 use text::{Ctx, lines, tokens};
 
 /// The file formats [`load`] recognises (from the content, not the name).
@@ -54,22 +55,13 @@ pub struct BladeFile {
     pub main: Option<BmodesMain>,
 }
 
-/// Larger files are refused before reading (a blade table is a few kB).
-pub const MAX_FILE_BYTES: u64 = 16 << 20;
+/// Larger files are refused (a blade table is a few kB): [`crate::files::MAX_FILE_BYTES`].
+pub const MAX_FILE_BYTES: u64 = crate::files::MAX_FILE_BYTES;
 
-/// Reads a regular file of at most [`MAX_FILE_BYTES`].
+/// Reads a regular file of at most [`MAX_FILE_BYTES`], without blocking on a FIFO
+/// ([`crate::files::read`], the reader of every file the model opens).
 pub fn read_file(path: &Path) -> std::io::Result<Vec<u8>> {
-    let meta = std::fs::metadata(path)?;
-    if !meta.is_file() {
-        return Err(std::io::Error::other("not a regular file"));
-    }
-    if meta.len() > MAX_FILE_BYTES {
-        return Err(std::io::Error::other(format!(
-            "{} bytes, more than the {MAX_FILE_BYTES} a blade file may have",
-            meta.len()
-        )));
-    }
-    std::fs::read(path)
+    crate::files::read(path)
 }
 
 /// Reads a blade file, detecting its format from the content. A `.bmi`'s section file is
@@ -90,13 +82,24 @@ pub fn load_with_sections(
     path: &Path,
     section: &crate::section::SectionInputs,
 ) -> Result<BladeFile, BladeFileError> {
-    let bytes = read_file(path).map_err(|e| BladeFileError {
+    load_with_sections_via(path, section, &mut read_file)
+}
+
+/// As [`load_with_sections`], every file (the blade file, and the section file a `.bmi`
+/// names) read through `read`: a caller that records what it read (an FMU state hashes
+/// every file the model depends on) sees them all.
+pub fn load_with_sections_via(
+    path: &Path,
+    section: &crate::section::SectionInputs,
+    read: &mut Reader,
+) -> Result<BladeFile, BladeFileError> {
+    let bytes = read(path).map_err(|e| BladeFileError {
         path: path.to_path_buf(),
         line: 0,
         column: 0,
         message: format!("cannot read the blade file: {e}"),
     })?;
-    parse_with_sections(path, &bytes, &mut read_file, Some(section))
+    parse_with_sections(path, &bytes, read, Some(section))
 }
 
 /// As [`load`] on `bytes` already read from `path`; `read` reads the files it names. A

@@ -50,6 +50,16 @@ struct HostLogger {
 // environment pointer is the host's and is only handed back to its own logger.
 unsafe impl Send for HostLogger {}
 
+/// `text` as a C string for the host's logger, every interior NUL (which would cut the
+/// message there) shown as a space: built from bytes that hold no NUL, so it cannot fail.
+fn c_text(text: &str) -> CString {
+    let bytes: Vec<u8> = text
+        .bytes()
+        .map(|b| if b == 0 { b' ' } else { b })
+        .collect();
+    CString::new(bytes).expect("no NUL byte is left")
+}
+
 impl HostLogger {
     fn log(&self, status: Status, category: &str, message: &str) {
         // The message is a printf format: escape '%'; '#' starts a variable reference
@@ -59,8 +69,7 @@ impl HostLogger {
             .replace('%', "%%")
             .replace('#', "##")
             .replace('\0', " ");
-        let msg = CString::new(text).unwrap_or_default();
-        let cat = CString::new(category).unwrap_or_default();
+        let (msg, cat) = (c_text(&text), c_text(category));
         // SAFETY: a non-null function pointer from the host; all strings are NUL-terminated
         // and live across the call; no variadic arguments (the format has no conversions).
         unsafe {
@@ -166,7 +175,7 @@ unsafe extern "C" fn fmi2Instantiate(
             cb.logger.map(|logger| HostLogger {
                 logger,
                 env: cb.component_environment,
-                name: CString::new(name.unwrap_or("RotorBlade")).unwrap_or_default(),
+                name: c_text(name.unwrap_or("RotorBlade")),
             })
         });
         let fail = |msg: &str| {
@@ -213,7 +222,7 @@ unsafe extern "C" fn fmi2Instantiate(
                 Status::Warning,
                 "logStatusWarning",
                 &format!(
-                    "fmi2Instantiate: resource location \"{}\" is not a file: URI; ignored (relative blade.properties files are then read from the working directory)",
+                    "fmi2Instantiate: resource location \"{}\" is not a file: URI of this machine; ignored (relative blade.properties and aero.airfoil_table names are then read from the working directory)",
                     resources.unwrap_or_default()
                 ),
             ),
@@ -230,15 +239,23 @@ unsafe extern "C" fn fmi2Instantiate(
 }
 
 /// The folder of a `file:` URI (`file:///abs/path`, `file:/abs/path`, `file://localhost/…`),
-/// percent-decoded (RFC 8089); `None` for any other scheme.
+/// percent-decoded (RFC 8089); `None` for any other scheme. The scheme and the host are
+/// case-insensitive (RFC 3986 §3.1 and §3.2.2): `FILE:///…` and `File://LOCALHOST/…` are the
+/// same URI as `file:///…`.
 fn resource_dir(uri: &str) -> Option<std::path::PathBuf> {
-    let rest = uri.strip_prefix("file:")?;
+    let scheme = uri.get(..5)?;
+    if !scheme.eq_ignore_ascii_case("file:") {
+        return None;
+    }
+    let rest = &uri[5..];
     let path = if let Some(r) = rest.strip_prefix("//") {
         // An authority: empty or localhost.
         let slash = r.find('/')?;
-        match &r[..slash] {
-            "" | "localhost" => &r[slash..],
-            _ => return None,
+        let host = &r[..slash];
+        if host.is_empty() || host.eq_ignore_ascii_case("localhost") {
+            &r[slash..]
+        } else {
+            return None;
         }
     } else {
         rest
@@ -433,10 +450,7 @@ unsafe extern "C" fn fmi2GetString(
         };
         match comp.instance.get_string(vr) {
             Ok(strings) => {
-                comp.strings = strings
-                    .into_iter()
-                    .map(|s| CString::new(s).unwrap_or_default())
-                    .collect();
+                comp.strings = strings;
                 for (out, s) in value.iter_mut().zip(&comp.strings) {
                     *out = s.as_ptr();
                 }

@@ -13,6 +13,8 @@ pub mod linearize;
 mod parameters;
 mod rotor;
 mod shared;
+pub mod sources;
+mod state_checks;
 pub mod states;
 mod trim;
 pub mod variables;
@@ -21,10 +23,12 @@ pub use dynamics::Dynamics;
 pub use flight::{AeroModel, FlightParameters, InflowKind, RootKind, TrimMode};
 pub use input::{Input, Inputs, N_INPUTS};
 pub use parameters::{Parameters, PitchMode, disk_loading_lift};
+pub use sources::SourceFile;
 pub use states::{DynamicState, Slot};
 
 use crate::aero;
 use crate::blade::BladeFile;
+use crate::numeric::short::Short;
 use crate::response::RotorOutputs;
 use crate::response::{LoadInputs, Response, ResponseError};
 use crate::section::SectionProperties;
@@ -131,6 +135,9 @@ pub struct Model {
     /// Whether any of `input_rates` is non-zero (set with them: the step asks it each time).
     moving: bool,
     time: f64,
+    /// The files read at initialization, with the hashes of their bytes (an FMU state
+    /// carries them: [`sources`]).
+    sources: Vec<SourceFile>,
     /// Model Exchange: the values of the declared states no blade uses (modes past
     /// `solver.modes`, blades past `rotor.blades`, the inflow states without dynamic
     /// inflow), by state slot; empty while all are 0. FMI 2 fixes the count in the XML
@@ -228,7 +235,8 @@ impl Model {
     ) -> Result<Model, ModelError> {
         params.validate()?;
         validate_inputs(&inputs)?;
-        let (params, blade) = params.with_blade_file()?;
+        let mut sources = Vec::new();
+        let (params, blade) = params.with_blade_file_recorded(&mut sources)?;
         let params = params.with_hinge_offset();
         let section = params.section.analyse()?;
         let (derived, fe, modes) = Self::derive(&params, section, &inputs, blade.as_deref())?;
@@ -238,7 +246,7 @@ impl Model {
         if flight {
             flight::check_advance_ratio(&params, &inputs)?;
         }
-        let airfoil = params.airfoil_table()?;
+        let airfoil = params.airfoil_table_recorded(&mut sources)?;
         let kind = Kind::of(flight, &airfoil);
         let blades = Self::blades_for(&params, &derived, &fe, &modes, &inputs, &u0, &kind)?;
         let extras = Self::extras(&params, &fe);
@@ -259,6 +267,7 @@ impl Model {
             input_rates: Inputs::ZERO,
             moving: false,
             time: start_time,
+            sources,
             spare: Vec::new(),
         };
         if model.inflow.is_some() {
@@ -267,11 +276,13 @@ impl Model {
         }
         match (model.trims(), trim) {
             (true, Some(c)) => {
+                model.check_controls(c)?;
                 model.derived.trim = c;
                 model.apply_inputs();
             }
             (true, None) => model.trim_rotor(true)?,
-            (false, _) => {}
+            (false, Some(c)) => model.check_controls(c)?,
+            (false, None) => {}
         }
         Ok(model)
     }
@@ -412,7 +423,14 @@ impl Model {
             // Still reported, when it can be solved, so a user of `fixed` sees what trim needs.
             PitchMode::Fixed => (trim.unwrap_or(f64::NAN), params.pitch_base),
         };
-        let fe = params.fe_model(&section, blade, params.omega, base_pitch)?;
+        // A failure of a blade file's structure names the file.
+        let traced = |e: ModelError| match blade {
+            Some(file) => params.with_blade_context(file, e),
+            None => e,
+        };
+        let fe = params
+            .fe_model(&section, blade, params.omega, base_pitch)
+            .map_err(traced)?;
         if params.modes as usize > fe.n_dofs() {
             return Err(ModelError(format!(
                 "solver.modes = {}: more than the {} degrees of freedom of {} elements",
@@ -425,7 +443,7 @@ impl Model {
         // rest of the reported ones are solved when first read ([`Model::reported_modes`],
         // issue 14).
         let fe = Arc::new(fe);
-        let modes = shared::modes(&fe, params.modes as usize)?;
+        let modes = shared::modes(&fe, params.modes as usize).map_err(|e| traced(e.into()))?;
         let derived = Derived {
             section,
             paper,
@@ -529,7 +547,7 @@ impl Model {
                 "{} = {}: rotor.inflow = pitt_peters computes the inflow; the inflow.nu \
                  inputs are for rotor.inflow = external",
                 i.info().name,
-                inputs[i]
+                Short(inputs[i])
             )));
         }
         match &self.blades[0] {
@@ -540,9 +558,10 @@ impl Model {
                 if let Some(i) = inputs.any_flight().or(moving) {
                     let (name, v) = (i.info().name, inputs[i]);
                     return Err(ModelError(format!(
-                        "{name} = {v}: the paper's hover model was chosen at initialization \
+                        "{name} = {}: the paper's hover model was chosen at initialization \
                          (every forward-flight input was zero then and aero.model = {}); set \
                          aero.model = blade_element for forward flight",
+                        Short(v),
                         if self.params.flight.model == AeroModel::Paper {
                             "paper"
                         } else {
@@ -824,6 +843,15 @@ impl Model {
 /// incompressible, so speeds past sound's at sea level (340 m/s) are outside the model; the
 /// bound also keeps V∞² and the load polynomials far from overflow.
 pub const MAX_AIR_SPEED: f64 = 340.0;
+
+/// The least value of a parameter that must be positive, declared as its min (FMI 2.0
+/// section 2.2.7: min is inclusive, so the declared bound is one the model accepts): the
+/// smallest normal double. Subnormal values, which carry too few digits to be a length or a
+/// density, are refused with zero and the negative ones.
+pub const POSITIVE_MIN: f64 = f64::MIN_POSITIVE;
+
+/// The message of a value below [`POSITIVE_MIN`].
+pub(crate) const POSITIVE: &str = "must be positive (at least 2.22507e-308, the declared min)";
 
 fn validate_inputs(inputs: &Inputs) -> Result<(), ModelError> {
     inputs.check().map_err(ModelError)
