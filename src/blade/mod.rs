@@ -90,13 +90,24 @@ pub fn load_with_sections(
     path: &Path,
     section: &crate::section::SectionInputs,
 ) -> Result<BladeFile, BladeFileError> {
+    load_with_sections_checked(path, section, &|_| Ok(()))
+}
+
+/// As [`load_with_sections`], a sections table's span fractions first passed to `check`
+/// (the mesh they make: refused before any station is analysed, at the first station's
+/// line).
+pub fn load_with_sections_checked(
+    path: &Path,
+    section: &crate::section::SectionInputs,
+    check: sections::StationCheck,
+) -> Result<BladeFile, BladeFileError> {
     let bytes = read_file(path).map_err(|e| BladeFileError {
         path: path.to_path_buf(),
         line: 0,
         column: 0,
         message: format!("cannot read the blade file: {e}"),
     })?;
-    parse_with_sections(path, &bytes, &mut read_file, Some(section))
+    parse_with_sections_checked(path, &bytes, &mut read_file, Some(section), check)
 }
 
 /// As [`load`] on `bytes` already read from `path`; `read` reads the files it names. A
@@ -112,10 +123,22 @@ pub fn parse_with_sections(
     read: &mut Reader,
     section: Option<&crate::section::SectionInputs>,
 ) -> Result<BladeFile, BladeFileError> {
+    parse_with_sections_checked(path, bytes, read, section, &|_| Ok(()))
+}
+
+/// As [`parse_with_sections`], a sections table's span fractions passed to `check` before
+/// any station is analysed ([`load_with_sections_checked`]).
+pub fn parse_with_sections_checked(
+    path: &Path,
+    bytes: &[u8],
+    read: &mut Reader,
+    section: Option<&crate::section::SectionInputs>,
+    check: sections::StationCheck,
+) -> Result<BladeFile, BladeFileError> {
     let ctx = Ctx::new(path);
     let text = text::decode(&ctx, bytes)?;
     match detect(text) {
-        Some(Format::Sections) => sections::parse(&ctx, text, section),
+        Some(Format::Sections) => sections::parse(&ctx, text, section, check),
         Some(Format::Csv) => csv::parse(&ctx, text),
         Some(Format::ElastoDynBlade | Format::ElastoDynBladeOld) => elastodyn::parse(&ctx, text),
         Some(Format::BmodesMain) => bmodes::parse_main(&ctx, text, read),

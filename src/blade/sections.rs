@@ -42,6 +42,18 @@ use super::text::{Cells, Ctx, Tok, lines, real};
 use super::{BladeFile, Format};
 use crate::section::{SectionInputs, SectionProperties, SectionSource};
 
+/// Most stations of a sections table, under every `solver.property_sampling` (ours, from
+/// the cost: each station is a full section analysis, about 60 ms with `section.torsion = fe`
+/// on the reference 2-core machine, so 100 stations keep a table's analysis near 6 s, within
+/// the 10 s any one call may take). Counted, with the mesh's size, before any station is
+/// analysed.
+pub const MAX_STATIONS: usize = 100;
+
+/// A check of the stations' span fractions made before any station is analysed (the mesh
+/// they make: [`crate::blade::load_with_sections_checked`]); its error is reported at the
+/// first station's line.
+pub type StationCheck<'a> = &'a dyn Fn(&[f64]) -> Result<(), String>;
+
 /// The columns of a sections table.
 const COLUMNS: [&str; 5] = [
     "span_fraction",
@@ -99,6 +111,7 @@ pub(crate) fn parse(
     ctx: &Ctx,
     text: &str,
     base: Option<&SectionInputs>,
+    check: StationCheck,
 ) -> Result<BladeFile, BladeFileError> {
     let ls = lines(text);
     let mut data = ls.iter().enumerate().filter(|(_, l)| {
@@ -174,6 +187,27 @@ pub(crate) fn parse(
         let row = cells(i + 1, line);
         row_width(ctx, i + 1, line, &row, head.len(), |k| head[k].text)?;
         rows.push(Row { cells: row });
+    }
+    // Every size check before the first analysis: the station count, then (from the span
+    // fractions alone) the caller's mesh check.
+    if let Some(r) = rows.get(MAX_STATIONS) {
+        return Err(ctx.err(
+            r.cells[0].line,
+            1,
+            format!(
+                "{} stations: a sections table may have at most {MAX_STATIONS} (each is a \
+                 section analysis, ~60 ms with section.torsion = fe; refused before any is \
+                 analysed)",
+                rows.len()
+            ),
+        ));
+    }
+    let spans = rows
+        .iter()
+        .map(|r| real(ctx, &r.cells[index[0]], "span_fraction"))
+        .collect::<Result<Vec<f64>, _>>()?;
+    if let (Err(m), Some(r)) = (check(&spans), rows.first()) {
+        return Err(ctx.err(r.cells[0].line, 1, m));
     }
     let mut stations = Vec::with_capacity(rows.len());
     let mut cellmap = Cells {

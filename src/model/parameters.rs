@@ -298,12 +298,15 @@ impl Parameters {
         let Some(path) = self.blade_path() else {
             return Ok((self.clone(), None));
         };
-        let file = crate::blade::load_with_sections(&path, &self.section).map_err(|e| {
-            ModelError(format!(
-                "blade.properties = \"{}\": {e}",
-                self.blade_properties
-            ))
-        })?;
+        // The mesh a sections table makes is checked before any station is analysed.
+        let mesh = |spans: &[f64]| self.check_table_mesh(spans);
+        let file =
+            crate::blade::load_with_sections_checked(&path, &self.section, &mesh).map_err(|e| {
+                ModelError(format!(
+                    "blade.properties = \"{}\": {e}",
+                    self.blade_properties
+                ))
+            })?;
         let d = Parameters::default();
         let mut p = self.clone();
         if p.blade_applied {
@@ -337,6 +340,28 @@ impl Parameters {
         Ok((p, Some(Arc::new(file))))
     }
 
+    /// The size of the mesh a table of stations at `spans` makes ([`Parameters::coupled_blade`]),
+    /// checked from the span fractions alone: under `exact` a node at every station may take
+    /// the mesh past [`crate::structure::fem::MAX_ELEMENTS`] elements.
+    fn check_table_mesh(&self, spans: &[f64]) -> Result<(), String> {
+        if self.property_sampling != Sampling::Exact {
+            return Ok(());
+        }
+        let n = self.elements.max(1) as usize;
+        let elements = exact_boundaries(spans, n).len().saturating_sub(1);
+        let max = crate::structure::fem::MAX_ELEMENTS;
+        if elements > max {
+            return Err(format!(
+                "solver.elements = {} with a node at each of the {} stations makes a mesh of \
+                 {elements} elements, more than {max} (solver.property_sampling = exact; \
+                 refused before any station is analysed)",
+                self.elements,
+                spans.len()
+            ));
+        }
+        Ok(())
+    }
+
     /// The coupled beam of a real blade at rotor speed `omega` and pitch `pitch`. The mesh:
     /// under `midpoint`, the file's element boundaries (BModes `el_loc`) unless
     /// `solver.elements` differs from its default, else `solver.elements` equal elements;
@@ -360,19 +385,7 @@ impl Parameters {
                     .iter()
                     .map(|s| s.span_fraction)
                     .collect();
-                let near = |x: f64| {
-                    stations
-                        .iter()
-                        .any(|&s| (s - x).abs() < 1.0 / (3 * n) as f64)
-                };
-                let mut b: Vec<f64> = Mesh::uniform_nodes(1.0, n)
-                    .into_iter()
-                    .filter(|&x| !near(x))
-                    .chain(stations.iter().copied())
-                    .collect();
-                b.sort_by(f64::total_cmp);
-                b.dedup();
-                b
+                exact_boundaries(&stations, n)
             }
         };
         CoupledBlade {
@@ -501,4 +514,23 @@ impl Parameters {
             root_offset: self.root_offset,
         }
     }
+}
+
+/// The element boundaries under `exact` sampling ([`Parameters::coupled_blade`]): `n` equal
+/// elements with a node added at every station; uniform nodes closer than a third of an
+/// element to a station give way to it.
+fn exact_boundaries(stations: &[f64], n: usize) -> Vec<f64> {
+    let near = |x: f64| {
+        stations
+            .iter()
+            .any(|&s| (s - x).abs() < 1.0 / (3 * n) as f64)
+    };
+    let mut b: Vec<f64> = Mesh::uniform_nodes(1.0, n)
+        .into_iter()
+        .filter(|&x| !near(x))
+        .chain(stations.iter().copied())
+        .collect();
+    b.sort_by(f64::total_cmp);
+    b.dedup();
+    b
 }
