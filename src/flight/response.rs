@@ -49,6 +49,7 @@
 use super::frames::{Triad, mirror_axial, mirror_polar};
 use super::inflow::glauert;
 use super::strip::Strip;
+use crate::model::work;
 use crate::model::{Input, Inputs};
 use crate::numeric::lawson::Lawson4;
 use crate::response::{Functionals, ResponseError, Sums, natural_frequencies};
@@ -380,6 +381,11 @@ impl FlightResponse {
         self.n
     }
 
+    /// Number of aerodynamic stations (the strip loads' quadrature points).
+    pub fn n_stations(&self) -> usize {
+        self.stations.len()
+    }
+
     /// The modal state (qᵢ, q̇ᵢ).
     pub fn state(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
         self.y.chunks_exact(2).map(|p| (p[0], p[1]))
@@ -621,6 +627,18 @@ impl FlightResponse {
     /// step depends on the state, inputs and h only): the azimuth bound first, doubled until
     /// every sub-step's step-doubling estimate meets the tolerance.
     pub fn step(&mut self, t: f64, h: f64) -> Result<(), ResponseError> {
+        self.step_within(t, h, work::MAX_WORK).map(|_| ())
+    }
+
+    /// [`FlightResponse::step`] within `budget` load points ([`work`]): a pass of sub-steps
+    /// that would take the step's work past it refuses the step (nothing has moved); returns
+    /// the work spent.
+    pub(crate) fn step_within(
+        &mut self,
+        t: f64,
+        h: f64,
+        budget: f64,
+    ) -> Result<f64, ResponseError> {
         let first = ((h * self.setup.omega.abs()) / MAX_AZIMUTH_STEP)
             .ceil()
             .max(1.0);
@@ -635,7 +653,22 @@ impl FlightResponse {
         let mut n = first as usize;
         let inputs = self.inputs;
         let rates = self.rates;
+        let mut spent = 0.0;
         loop {
+            let cost = work::step_pass(1, self.n, self.stations.len(), n);
+            if spent + cost > budget {
+                return Err(ResponseError(work::refused(
+                    &format!(
+                        "the forward-flight step from t = {t} s over {h} s (a pass of {n} \
+                         sub-steps, {} modes at {} stations)",
+                        self.n,
+                        self.stations.len()
+                    ),
+                    spent + cost,
+                    "take shorter communication steps",
+                )));
+            }
+            spent += cost;
             let mut y = self.y.clone();
             let mut stepper = std::mem::replace(&mut self.stepper, Lawson4::new(Vec::new(), 0.0));
             let this = &*self;
@@ -649,7 +682,7 @@ impl FlightResponse {
             if finite && err <= self.setup.tolerance {
                 self.y = y;
                 self.last_error = err;
-                return Ok(());
+                return Ok(spent);
             }
             if n >= MAX_SUBSTEPS || !finite {
                 return Err(ResponseError(format!(

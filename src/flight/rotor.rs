@@ -13,6 +13,7 @@
 use super::FlightResponse;
 use super::pitt_peters::{Condition, rate};
 use super::response::{Integrals, MAX_AZIMUTH_STEP, MAX_SUBSTEPS};
+use crate::model::work;
 use crate::model::{Input, Inputs};
 use crate::numeric::lawson::Lawson4;
 use crate::response::ResponseError;
@@ -168,6 +169,19 @@ impl DynamicInflow {
         t: f64,
         h: f64,
     ) -> Result<(), ResponseError> {
+        self.step_within(blades_mut, t, h, work::MAX_WORK)
+            .map(|_| ())
+    }
+
+    /// [`DynamicInflow::step`] within `budget` load points ([`work`]): a pass of sub-steps
+    /// that would take the step's work past it refuses the step; returns the work spent.
+    pub fn step_within(
+        &mut self,
+        blades_mut: &mut [&mut FlightResponse],
+        t: f64,
+        h: f64,
+        budget: f64,
+    ) -> Result<f64, ResponseError> {
         let blades: Vec<&FlightResponse> = blades_mut.iter().map(|b| &**b).collect();
         let b0 = blades[0];
         let setup = b0.setup();
@@ -194,7 +208,22 @@ impl DynamicInflow {
         let mut psi = vec![0.0; nb];
         let y0 = Self::gather(&blades, self.nu);
         let mut n = first as usize;
+        let (modes, stations) = (b0.n_modes(), b0.n_stations());
+        let mut spent = 0.0;
         let result = loop {
+            // The step's work is bounded ([`work`]): a pass past the cap refuses the step.
+            let cost = work::step_pass(nb, modes, stations, n);
+            if spent + cost > budget {
+                break Err(ResponseError(work::refused(
+                    &format!(
+                        "the rotor step from t = {t} s over {h} s (a pass of {n} sub-steps, \
+                         {nb} blades of {modes} modes at {stations} stations)"
+                    ),
+                    spent + cost,
+                    "take shorter communication steps",
+                )));
+            }
+            spent += cost;
             let mut y = y0.clone();
             let blades_ref = &blades[..];
             let mut force = |tau: f64, y: &[f64], f: &mut [f64]| {
@@ -224,6 +253,6 @@ impl DynamicInflow {
         }
         self.nu = [y[m], y[m + 1], y[m + 2]];
         self.last_error = err;
-        Ok(())
+        Ok(spent)
     }
 }

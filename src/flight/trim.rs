@@ -32,6 +32,7 @@ use super::FlightResponse;
 use super::inflow::glauert;
 use super::pitt_peters::rate;
 use super::rotor::{coefficients, condition, thrust_unit, with_controls, with_inflow};
+use crate::model::work;
 use crate::model::{Input, Inputs};
 use crate::numeric::lawson::Lawson4;
 use crate::numeric::newton::{self, Failure, norm as max_abs};
@@ -131,6 +132,11 @@ struct Revolution<'a, M> {
     blades: usize,
     t0: f64,
     period: f64,
+    /// The revolutions run so far, and their work in load points ([`work`]).
+    runs: usize,
+    work: f64,
+    /// The target thrust, N (for the work cap's error).
+    thrust: f64,
 }
 
 impl<M: Fn(&FlightResponse, f64) -> Sample> Revolution<'_, M> {
@@ -142,6 +148,25 @@ impl<M: Fn(&FlightResponse, f64) -> Sample> Revolution<'_, M> {
         inputs: Inputs,
         mut record: Option<&mut Vec<Vec<f64>>>,
     ) -> Result<(Vec<f64>, Means), ResponseError> {
+        // The trim's work is bounded: a revolution past the cap stops it (a count, not a
+        // clock: the same trim stops at the same point on any machine).
+        let cost = work::revolution(self.blade.n_modes(), self.blade.n_stations(), self.steps);
+        if self.work + cost > work::MAX_WORK {
+            return Err(ResponseError(format!(
+                "trim.thrust_target = {} N: no trim within the work cap: {} revolutions of {} \
+                 steps ({:.3e} load-point evaluations) ran without converging, and the next \
+                 would pass the cap of {:.1e} that keeps a call within 10 s (docs/model.md, \
+                 \"Bounded work\"); fewer solver.modes or solver.elements, or a flight \
+                 condition nearer hover",
+                self.thrust,
+                self.runs,
+                self.steps,
+                self.work,
+                work::MAX_WORK
+            )));
+        }
+        self.work += cost;
+        self.runs += 1;
         let h = self.period / self.steps as f64;
         let per_blade = self.steps / self.blades;
         let setup = self.blade.setup();
@@ -222,6 +247,9 @@ pub fn solve<M: Fn(&FlightResponse, f64) -> Sample>(
         blades: nb,
         t0: p.t0,
         period,
+        runs: 0,
+        work: 0.0,
+        thrust: p.thrust,
     };
     let radius = blade.radius();
     let omega_r = omega * radius;
@@ -250,6 +278,23 @@ pub fn solve<M: Fn(&FlightResponse, f64) -> Sample>(
     z0.extend([0.0; 3]);
     if p.pitt_peters {
         z0.extend(nu0);
+    }
+    // Refused before it starts when the first Newton step alone (the settling revolution,
+    // the step check's two, a Jacobian's column each and one trial) passes the cap.
+    let first =
+        (z0.len() + 4) as f64 * work::revolution(blade.n_modes(), blade.n_stations(), steps);
+    if first > work::MAX_WORK {
+        return Err(ResponseError(work::refused(
+            &format!(
+                "trim.mode = thrust_and_moments: one Newton step of the trim ({} unknowns, \
+                 revolutions of {steps} steps, {} modes at {} stations)",
+                z0.len(),
+                blade.n_modes(),
+                blade.n_stations()
+            ),
+            first,
+            "fewer solver.modes or solver.elements",
+        )));
     }
     let (settled, _) = rev.run(blade.y(), inputs_of(&z0), None)?;
     refine_steps(&mut rev, &settled, inputs_of(&z0), setup.tolerance)?;

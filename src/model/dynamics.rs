@@ -156,6 +156,18 @@ impl Dynamics {
             Dynamics::Flight(f) => f.step(t, h),
         }
     }
+
+    /// [`Dynamics::step`] within `budget` load points of forward flight's work
+    /// ([`super::work`]; the paper's exact stepping costs none); returns the work spent.
+    pub fn step_within(&mut self, t: f64, h: f64, budget: f64) -> Result<f64, ResponseError> {
+        match self {
+            Dynamics::Paper(r) => {
+                r.step(t, h);
+                Ok(0.0)
+            }
+            Dynamics::Flight(f) => f.step_within(t, h, budget),
+        }
+    }
 }
 
 /// The root loads (rotating components on e_r, e_t, n: the load the blade puts on the hub)

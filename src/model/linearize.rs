@@ -23,7 +23,7 @@
 
 use super::states::PER_BLADE;
 use super::variables::{self, Access, MAX_MODES};
-use super::{Input, Known, Model, ModelError, N_INPUTS};
+use super::{Input, Known, Model, ModelError, N_INPUTS, work};
 use crate::flight::multiblade::Basis;
 use nalgebra::DMatrix;
 use std::f64::consts::TAU;
@@ -184,12 +184,21 @@ impl Model {
             .collect();
         let slots = self.rotating_slots();
         let nx = slots.len();
+        // What the samples leave of the cap bounds the steps between them.
+        let mut budget = work::MAX_WORK - self.check_linearization_work(samples, nx)?;
         let mut sum: Option<[DMatrix<f64>; 4]> = None;
         let mut model = self.clone();
         let dt = TAU / self.params.omega / samples as f64;
         for j in 0..samples {
             if j > 0 {
-                model.step(dt)?;
+                let spent = model.step_within(dt, budget).map_err(|e| {
+                    ModelError(format!(
+                        "samples = {samples}: the step to sample {} passed what the work cap \
+                         leaves the steps ({e}); ask for fewer samples",
+                        j + 1
+                    ))
+                })?;
+                budget -= spent;
             }
             let [a, b, c, d] = model.rotating(&slots, &gets);
             let (t, td) = model.transform(nx);
@@ -216,6 +225,50 @@ impl Model {
                 .collect(),
             outputs: OUTPUTS.iter().map(|s| s.to_string()).collect(),
         })
+    }
+
+    /// A linearization whose estimated work ([`super::work`]: its samples' directional
+    /// derivatives and transforms, and the steps between them) passes the cap is refused
+    /// before it starts, with the most samples that fit; returns the samples' own work.
+    fn check_linearization_work(&self, samples: usize, nx: usize) -> Result<f64, ModelError> {
+        let nb = self.blades.len();
+        let modes = self.blades[0].n_modes();
+        let stations = match &self.blades[0] {
+            super::Dynamics::Flight(f) => f.n_stations(),
+            // The paper's response has no strip loads; its evaluations are counted as a
+            // Gauss rule of three points an element would cost (an over-estimate).
+            super::Dynamics::Paper(_) => 3 * self.fe.mesh.n_elements(),
+        };
+        let sample = work::linearization_sample(nb, modes, stations, nx, N_INPUTS);
+        // The step between two samples: its first pass of sub-steps (5 degrees each).
+        let omega = self.params.omega.abs();
+        let between = if samples > 1 && self.is_flight() {
+            let dt = TAU / omega / samples as f64;
+            let n = ((dt * omega) / crate::flight::response::MAX_AZIMUTH_STEP)
+                .ceil()
+                .max(1.0);
+            work::step_pass(nb, modes, stations, n as usize)
+        } else {
+            0.0
+        };
+        let estimate = samples as f64 * sample + (samples - 1) as f64 * between;
+        if estimate <= work::MAX_WORK {
+            return Ok(samples as f64 * sample);
+        }
+        let fits = ((work::MAX_WORK + between) / (sample + between)).floor();
+        let advice = if fits >= 1.0 {
+            format!("ask for at most {fits} samples")
+        } else {
+            "fewer solver.modes or rotor.blades".to_string()
+        };
+        Err(ModelError(work::refused(
+            &format!(
+                "samples = {samples}: the linearization of {nx} states ({nb} blades of {modes} \
+                 modes at {stations} stations)"
+            ),
+            estimate,
+            &advice,
+        )))
     }
 
     /// The names of the multiblade states, in the order of [`Model::linearize`]'s A.

@@ -16,6 +16,7 @@ mod shared;
 pub mod states;
 mod trim;
 pub mod variables;
+pub mod work;
 
 pub use dynamics::Dynamics;
 pub use flight::{AeroModel, FlightParameters, InflowKind, RootKind, TrimMode};
@@ -714,8 +715,15 @@ impl Model {
         }
     }
 
-    /// Advance from the current time by `dt` with the inputs held.
+    /// Advance from the current time by `dt` with the inputs held (forward flight's work
+    /// bounded by [`work::MAX_WORK`]).
     pub fn step(&mut self, dt: f64) -> Result<(), ModelError> {
+        self.step_within(dt, work::MAX_WORK).map(|_| ())
+    }
+
+    /// [`Model::step`] within `budget` load points of work ([`work`]); returns the work
+    /// spent. Refused (nothing moved) when the step's estimate passes the budget.
+    pub(crate) fn step_within(&mut self, dt: f64, budget: f64) -> Result<f64, ModelError> {
         check("communicationStepSize", dt, dt > 0.0, "must be positive")?;
         let moving = self.moving;
         let mut next = Inputs::ZERO;
@@ -740,14 +748,14 @@ impl Model {
                     ))
                 })?;
         }
-        self.step_blades(dt)?;
+        let spent = self.step_blades(dt, budget)?;
         self.time += dt;
         if moving {
             // The inputs stand at their values at the end of the step, and so does the load.
             self.inputs = next;
             self.apply_inputs();
         }
-        Ok(())
+        Ok(spent)
     }
 
     /// Outputs at the current time.

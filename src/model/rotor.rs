@@ -11,6 +11,7 @@
 use super::{Dynamics, Kind, Model, Outputs, Parameters, dynamics};
 use crate::flight::FlightResponse;
 use crate::flight::multiblade;
+use crate::flight::response::MAX_AZIMUTH_STEP;
 use crate::flight::rotor::DynamicInflow;
 use crate::model::flight::InflowKind;
 use crate::response::{BladeOutputs, ResponseError};
@@ -70,9 +71,11 @@ impl Model {
         x
     }
 
-    /// Advance every blade (and the inflow) from the current time by `dt`, inputs held.
-    pub(super) fn step_blades(&mut self, dt: f64) -> Result<(), ResponseError> {
+    /// Advance every blade (and the inflow) from the current time by `dt`, inputs held,
+    /// within `budget` load points of work ([`super::work`]); returns the work spent.
+    pub(super) fn step_blades(&mut self, dt: f64, budget: f64) -> Result<f64, ResponseError> {
         let t = self.time;
+        self.check_step_work(dt, budget)?;
         if let Some(inflow) = &mut self.inflow {
             let mut flights: Vec<&mut FlightResponse> = self
                 .blades
@@ -82,24 +85,60 @@ impl Model {
                     Dynamics::Paper(_) => None,
                 })
                 .collect();
-            inflow.step(&mut flights, t, dt)?;
+            let spent = inflow.step_within(&mut flights, t, dt, budget)?;
             self.apply_inputs();
-            return Ok(());
+            return Ok(spent);
         }
-        if self.blades.len() == 1 {
-            return self.blades[0].step(t, dt);
-        }
-        // On error nothing has moved: the blades stepped so far are put back.
+        // On error nothing has moved: the blades stepped so far are put back. The blades
+        // share one work budget ([`super::work`]).
         let saved: Vec<_> = self.blades.iter().map(Dynamics::state).collect();
+        let mut spent = 0.0;
         for k in 0..self.blades.len() {
-            if let Err(e) = self.blades[k].step(t, dt) {
-                for (b, s) in self.blades.iter_mut().zip(saved).take(k) {
-                    b.set_state(s);
+            match self.blades[k].step_within(t, dt, budget - spent) {
+                Ok(w) => spent += w,
+                Err(e) => {
+                    for (b, s) in self.blades.iter_mut().zip(saved).take(k) {
+                        b.set_state(s);
+                    }
+                    return Err(e);
                 }
-                return Err(e);
             }
         }
-        Ok(())
+        Ok(spent)
+    }
+
+    /// A forward-flight step of `dt` whose first pass of sub-steps (the fewest it can take)
+    /// over every blade passes the work cap is refused before anything moves, with the
+    /// longest step that fits ([`super::work`]).
+    fn check_step_work(&self, dt: f64, budget: f64) -> Result<(), ResponseError> {
+        let Dynamics::Flight(f) = &self.blades[0] else {
+            return Ok(());
+        };
+        let omega = self.params.omega.abs();
+        let first = ((dt * omega) / MAX_AZIMUTH_STEP).ceil().max(1.0);
+        let (nb, modes, stations) = (self.blades.len(), f.n_modes(), f.n_stations());
+        let per_substep = super::work::step_pass(nb, modes, stations, 1);
+        let estimate = per_substep * first;
+        if estimate <= budget {
+            return Ok(());
+        }
+        let fits = (budget / per_substep).floor();
+        let advice = if fits >= 1.0 && omega > 0.0 {
+            format!(
+                "take communication steps of at most {:.3e} s ({fits} sub-steps of 5 degrees)",
+                fits * MAX_AZIMUTH_STEP / omega
+            )
+        } else {
+            "fewer solver.modes, solver.elements or rotor.blades".to_string()
+        };
+        Err(ResponseError(super::work::refused(
+            &format!(
+                "the step of {dt} s: {first} sub-steps of 5 degrees of {nb} blades of \
+                 {modes} modes at {stations} stations"
+            ),
+            estimate,
+            &advice,
+        )))
     }
 
     /// Blade `k`'s order-0 outputs at the current time (its hub loads its own), into `o`
