@@ -659,8 +659,10 @@ impl FlightResponse {
             if spent + cost > budget {
                 return Err(ResponseError(work::refused(
                     &format!(
-                        "the forward-flight step from t = {t} s over {h} s (a pass of {n} \
+                        "the forward-flight step from t = {} s over {} s (a pass of {n} \
                          sub-steps, {} modes at {} stations)",
+                        work::short(t),
+                        work::short(h),
                         self.n,
                         self.stations.len()
                     ),

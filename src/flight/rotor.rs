@@ -216,8 +216,10 @@ impl DynamicInflow {
             if spent + cost > budget {
                 break Err(ResponseError(work::refused(
                     &format!(
-                        "the rotor step from t = {t} s over {h} s (a pass of {n} sub-steps, \
-                         {nb} blades of {modes} modes at {stations} stations)"
+                        "the rotor step from t = {} s over {} s (a pass of {n} sub-steps, \
+                         {nb} blades of {modes} modes at {stations} stations)",
+                        work::short(t),
+                        work::short(h)
                     ),
                     spent + cost,
                     "take shorter communication steps",

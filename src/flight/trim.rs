@@ -158,7 +158,7 @@ impl<M: Fn(&FlightResponse, f64) -> Sample> Revolution<'_, M> {
                  would pass the cap of {:.1e} that keeps a call within 10 s (docs/model.md, \
                  \"Bounded work\"); fewer solver.modes or solver.elements, or a flight \
                  condition nearer hover",
-                self.thrust,
+                work::short(self.thrust),
                 self.runs,
                 self.steps,
                 self.work,

@@ -133,8 +133,9 @@ impl Model {
         };
         Err(ResponseError(super::work::refused(
             &format!(
-                "the step of {dt} s: {first} sub-steps of 5 degrees of {nb} blades of \
-                 {modes} modes at {stations} stations"
+                "the step of {} s: {first} sub-steps of 5 degrees of {nb} blades of \
+                 {modes} modes at {stations} stations",
+                super::work::short(dt)
             ),
             estimate,
             &advice,

@@ -76,9 +76,29 @@ pub fn refused(what: &str, estimate: f64, advice: &str) -> String {
     )
 }
 
+/// A value in short form for a message: `{:e}` with at most six significant digits
+/// (`2e0`, `3.33333e-2`).
+pub fn short(v: f64) -> String {
+    let s = format!("{v:.5e}");
+    match s.split_once('e') {
+        Some((m, e)) if m.contains('.') => {
+            format!("{}e{e}", m.trim_end_matches('0').trim_end_matches('.'))
+        }
+        _ => s,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Short forms: trailing zeros dropped, six significant digits at most.
+    #[test]
+    fn short_forms() {
+        assert_eq!(short(2.0), "2e0");
+        assert_eq!(short(0.1 + 0.2), "3e-1");
+        assert_eq!(short(1.0 / 30.0), "3.33333e-2");
+    }
 
     /// The step's count is the sum of its factors (12 load evaluations a sub-step).
     #[test]
