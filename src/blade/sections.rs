@@ -44,10 +44,10 @@ use crate::section::{SectionInputs, SectionProperties, SectionSource};
 
 /// Most stations of a sections table, under every `solver.property_sampling` (ours, from
 /// the cost: each station is a full section analysis, about 60 ms with `section.torsion = fe`
-/// on the reference 2-core machine, so 100 stations keep a table's analysis near 6 s, within
-/// the 10 s any one call may take). Counted, with the mesh's size, before any station is
-/// analysed.
-pub const MAX_STATIONS: usize = 100;
+/// on the reference 2-core machine, so 64 stations keep a table's analysis near 4 s, well
+/// within the 10 s any one call may take, and within it with the other core busy). Counted,
+/// with the mesh's size, before any station is analysed.
+pub const MAX_STATIONS: usize = 64;
 
 /// A check of the stations' span fractions made before any station is analysed (the mesh
 /// they make: [`crate::blade::load_with_sections_checked`]); its error is reported at the

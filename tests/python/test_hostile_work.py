@@ -73,13 +73,13 @@ def test_a_trim_past_the_cap_is_refused_at_initialization(lib):
 
 @isolated
 def test_a_sections_table_of_too_many_stations_is_refused_before_analysis(lib, tmp_path):
-    """101 stations (one past the cap), station 1's layup one the section analysis refuses:
-    the count is what is reported, at the line of station 101 (line 103), under midpoint
+    """65 stations (one past the cap of 64), station 1's layup one the section analysis refuses:
+    the count is what is reported, at the line of station 65 (line 67), under midpoint
     sampling too."""
     rows = ["span_fraction, chord, airfoil, shell_thickness, layup", "-, m, -, m, -"]
-    for k in range(101):
+    for k in range(65):
         layup = "[45/q]s" if k == 0 else "[45/-45]s"
-        rows.append(f"{k / 100}, 0.27, NACA23012, 0.002, {layup}")
+        rows.append(f"{k / 64}, 0.27, NACA23012, 0.002, {layup}")
     path = tmp_path / "many.csv"
     path.write_text("\n".join(rows) + "\n")
     with Instance(lib, CS) as inst:
@@ -89,6 +89,6 @@ def test_a_sections_table_of_too_many_stations_is_refused_before_analysis(lib, t
         mark = len(inst.log.messages)
         assert inst.exit_init() == ERROR
         text = last_error(inst, mark)
-        assert "many.csv:103:1:" in text and "101 stations" in text, text
+        assert "many.csv:67:1:" in text and "65 stations" in text, text
         assert "layup" not in text, text
         inst.usable()
