@@ -101,3 +101,52 @@ fn a_linearization_past_the_cap_is_refused_before_it_starts() {
     assert!(e.contains(&cap()), "{e}");
     assert!(e.contains("ask for at most 1 samples"), "{e}");
 }
+
+/// The same refusal through the C API as a C host makes the call: `rb_instance_linearize`
+/// returns `RB_MODEL_ERROR` with the estimate and the cap in `rb_last_error`, and `*out` is
+/// NULL; the instance then linearizes one sample.
+#[test]
+fn rb_instance_linearize_refuses_past_the_cap() {
+    use rotorblade::capi::*;
+    use std::ffi::{CStr, CString};
+    let cfg = rb_config_new();
+    let int = |name: &str, v: i32| {
+        let n = CString::new(name).unwrap();
+        // SAFETY: cfg from rb_config_new; n NUL-terminated.
+        unsafe { rb_config_set_integer(cfg, n.as_ptr(), v) }
+    };
+    for (name, v) in [
+        ("rotor.blades", 8),
+        ("solver.modes", 40),
+        ("rotor.inflow", 2),
+        ("aero.model", 3),
+    ] {
+        assert_eq!(int(name, v), RbStatus::Ok, "{name}");
+    }
+    let names = [
+        CString::new("hub.velocity[1]").unwrap(),
+        CString::new("aero.V_inf").unwrap(),
+    ];
+    let ptrs: Vec<_> = names.iter().map(|n| n.as_ptr()).collect();
+    let values = [0.3 * 44.5 * 4.91, 0.0];
+    let mut inst = std::ptr::null_mut();
+    let mut lin = std::ptr::null_mut();
+    // SAFETY: as a C host: pointers from the calls above, arrays of the stated lengths.
+    unsafe {
+        assert_eq!(
+            rb_instance_new_at(cfg, 0.0, ptrs.as_ptr(), values.as_ptr(), 2, &mut inst),
+            RbStatus::Ok
+        );
+        assert_eq!(
+            rb_instance_linearize(inst, 360, &mut lin),
+            RbStatus::ModelError
+        );
+        assert!(lin.is_null());
+        let e = CStr::from_ptr(rb_last_error())
+            .to_string_lossy()
+            .into_owned();
+        assert!(e.contains("samples = 360") && e.contains(&cap()), "{e}");
+        rb_instance_free(inst);
+        rb_config_free(cfg);
+    }
+}
