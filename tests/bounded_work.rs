@@ -14,8 +14,10 @@ fn cap() -> String {
 
 /// A rotor of `blades` blades, `modes` modes, in forward flight at advance ratio `mu`.
 fn rotor(blades: i32, modes: i32, mu: f64, inflow: InflowKind, trim: bool) -> (Parameters, Inputs) {
-    let mut p = Parameters::default();
-    p.modes = modes;
+    let mut p = Parameters {
+        modes,
+        ..Parameters::default()
+    };
     p.flight.blades = blades;
     p.flight.inflow = inflow;
     p.flight.model = AeroModel::BladeElement;
