@@ -266,9 +266,8 @@ fn time_tolerance(t: f64, step: f64) -> f64 {
     (1e-9 * step).max(4.0 * ulp(t))
 }
 
-/// Largest |time| this FMU accepts (about 31 700 years from the epoch): beyond it the clock's
-/// resolution (ulp ≥ 1.2e-4 s) cannot hold millisecond steps and Ωt loses its phase.
-pub const MAX_TIME: f64 = 1e12;
+/// Largest |time| this FMU accepts: the model's, which the C API shares.
+pub use crate::model::limits::MAX_TIME;
 
 impl Instance {
     /// fmi2Instantiate, after the FFI layer has checked the arguments.
@@ -413,13 +412,8 @@ impl Instance {
         if let Err(s) = self.allowed(F, 1) {
             return s;
         }
-        if !start_time.is_finite() {
-            return self.error(&format!("{F}: startTime = {start_time} is not finite"));
-        }
-        if start_time.abs() > MAX_TIME {
-            return self.error(&format!(
-                "{F}: startTime = {start_time} must lie within ±{MAX_TIME:e} s"
-            ));
+        if let Err(e) = crate::model::limits::check_time("startTime", start_time) {
+            return self.error(&format!("{F}: {e}"));
         }
         if let Some(stop) = stop_time
             && !(stop.is_finite() && stop >= start_time)

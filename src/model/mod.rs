@@ -9,6 +9,7 @@
 pub mod dynamics;
 pub mod flight;
 pub mod input;
+pub mod limits;
 pub mod linearize;
 mod parameters;
 mod rotor;

@@ -14,7 +14,8 @@
 //! - [`modal_map`]: a linear map of the modal state (the outputs), AVX2 at run time;
 //! - [`modal_step`]: the exact step of uncoupled modal oscillators under harmonics, blocked
 //!   for SIMD with a run-time choice of AVX2;
-//! - [`newton`]: Newton–chord iteration with a difference Jacobian and a step bound.
+//! - [`newton`]: Newton–chord iteration with a difference Jacobian and a step bound;
+//! - [`short`]: numbers in the short form of error messages.
 
 pub(crate) mod band;
 pub(crate) mod band_lu;
@@ -28,6 +29,7 @@ pub(crate) mod lawson;
 pub(crate) mod modal_map;
 pub(crate) mod modal_step;
 pub(crate) mod newton;
+pub(crate) mod short;
 pub mod static_solve;
 pub(crate) mod tridiagonal;
 

@@ -2,7 +2,7 @@
 //! stop time and the communication-point tolerance, input and output derivatives, the
 //! status queries. The state machine and the common functions are in the parent module.
 
-use super::{Instance, Kind, MAX_TIME, STATUS, State, Status, input_index, time_tolerance};
+use super::{Instance, Kind, STATUS, State, Status, input_index, time_tolerance};
 use crate::fmi::description;
 use crate::model::variables::{Access, BaseType};
 
@@ -47,11 +47,8 @@ impl Instance {
                 "{F}: the step to t = {end} passes stopTime = {stop} (fmi2SetupExperiment)"
             ));
         }
-        if !(end.abs() <= MAX_TIME && end > current) {
-            return self.error(&format!(
-                "{F}: t = {current} + {step} is not representable (|t| ≤ {MAX_TIME:e} s, the \
-                 step above the clock's resolution)"
-            ));
+        if let Err(e) = crate::model::limits::check_step("communicationStepSize", current, step) {
+            return self.error(&format!("{F}: {e}"));
         }
         // Step from the host's time (equal within the tolerance): no drift between the
         // clocks.

@@ -2,7 +2,7 @@
 //! states and their derivatives, event mode. The state machine and the common functions are
 //! in the parent module.
 
-use super::{CONTINUOUS, EVENT, Instance, Kind, MAX_TIME, State, Status};
+use super::{CONTINUOUS, EVENT, Instance, Kind, State, Status};
 use crate::model::Model;
 use crate::model::variables;
 
@@ -28,11 +28,8 @@ impl Instance {
     /// fmi2SetTime.
     pub fn set_time(&mut self, t: f64) -> Status {
         const F: &str = "fmi2SetTime";
-        if !t.is_finite() {
-            return self.error(&format!("{F}: time = {t} is not finite"));
-        }
-        if t.abs() > MAX_TIME {
-            return self.error(&format!("{F}: time = {t} must lie within ±{MAX_TIME:e} s"));
+        if let Err(e) = crate::model::limits::check_time("time", t) {
+            return self.error(&format!("{F}: {e}"));
         }
         match self.me_model(F, EVENT | CONTINUOUS) {
             Ok(m) => {
