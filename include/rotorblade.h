@@ -33,6 +33,16 @@
 // `rb_mode.kind` of a lag (edgewise) bending-governed mode.
 #define RB_MODE_LAG 3
 
+// `rb_section_outline`'s `contour`: the outer airfoil profile.
+#define RB_CONTOUR_OUTER 0
+
+// `rb_section_outline`'s `contour`: the shell's reference (mid) curve, offset h/2 inward.
+#define RB_CONTOUR_MID 1
+
+// `rb_section_outline`'s `contour`: the inner contour of the shell (the core's boundary),
+// offset h inward.
+#define RB_CONTOUR_INNER 2
+
 // `rb_linearization_name`'s `kind` of a state.
 #define RB_LINEAR_STATE 0
 
@@ -53,16 +63,6 @@ typedef enum rb_status {
   // An internal error was caught at the boundary.
   RB_STATUS_INTERNAL_ERROR = 3,
 } rb_status;
-
-// Which contour of the section `rb_section_outline` returns.
-typedef enum rb_contour {
-  // The outer airfoil profile.
-  RB_CONTOUR_OUTER = 0,
-  // The shell's reference (mid) curve, offset h/2 inward.
-  RB_CONTOUR_MID = 1,
-  // The inner contour of the shell (the core's boundary), offset h inward.
-  RB_CONTOUR_INNER = 2,
-} rb_contour;
 
 // Opaque configuration: the parameters of the blade.
 typedef struct rb_config rb_config;
@@ -344,14 +344,17 @@ void rb_modes_free(struct rb_modes *m);
 
 // A closed contour of the configuration's cross-section (`blade.airfoil`, `blade.chord`,
 // `shell.thickness`), as (x, y) pairs in metres, leading edge at the origin, chord along x:
-// `xy[2k]`, `xy[2k+1]`. Writes at most `capacity` points and sets `*n` to the number the
-// contour has (call with `capacity` = 0 to ask).
+// `xy[2k]`, `xy[2k+1]`. `contour` is `RB_CONTOUR_OUTER` (0), `RB_CONTOUR_MID` (1) or
+// `RB_CONTOUR_INNER` (2); any other value is `RB_STATUS_INVALID_ARGUMENT` (an integer, not
+// a C enum, so that a caller's out-of-range value is an error, not undefined behaviour).
+// Writes at most `capacity` points and sets `*n` to the number the contour has (call with
+// `capacity` = 0 to ask).
 //
 // # Safety
 // `cfg` from `rb_config_new`; `xy` writable for 2·`capacity` doubles (or NULL when
 // `capacity` = 0); `n` writable.
 enum rb_status rb_section_outline(const struct rb_config *cfg,
-                                  enum rb_contour contour,
+                                  int32_t contour,
                                   double *xy,
                                   size_t capacity,
                                   size_t *n);
@@ -360,9 +363,10 @@ enum rb_status rb_section_outline(const struct rb_config *cfg,
 // 0.5 m/s, `aero.inflow_delta` 0), to change field by field.
 struct rb_inputs rb_inputs_default(void);
 
-// Create a time-domain instance of the configuration at `start_time` (s), with the default
-// inputs (`rb_inputs_default()`) and the initial shape of Eqs. 30–31. On failure `*out`
-// is NULL and `rb_last_error` names the variable and value.
+// Create a time-domain instance of the configuration at `start_time` (s; finite, |t| ≤ 1e12
+// s, the clock the FMU has too), with the default inputs (`rb_inputs_default()`) and the
+// initial shape of Eqs. 30–31. On failure `*out` is NULL and `rb_last_error` names the
+// variable and value (`RB_STATUS_INVALID_ARGUMENT` for a `start_time` out of range).
 //
 // # Safety
 // `cfg` from `rb_config_new`; `out` a writable pointer.
@@ -376,13 +380,20 @@ enum rb_status rb_instance_new(const struct rb_config *cfg,
 // `inst` from `rb_instance_new`; `inputs` a readable `rb_inputs`.
 enum rb_status rb_instance_set_inputs(struct rb_instance *inst, const struct rb_inputs *inputs);
 
-// Advance by `h` seconds (h > 0), exactly for the held inputs.
+// Advance by `h` seconds, exactly for the held inputs. `h` must be positive and finite, and
+// the step must end within |t| ≤ 1e12 s (the model's clock, the FMU's too) and move the
+// clock (above its resolution at the current time); otherwise
+// `RB_STATUS_INVALID_ARGUMENT`, nothing has moved and the instance stays usable. A step
+// that leaves the state not finite returns `RB_STATUS_MODEL_ERROR` naming the state and
+// its value, and stops the instance: every later call on it but `rb_instance_time` and
+// `rb_instance_free` fails with that message (free it and create a new one).
 //
 // # Safety
 // `inst` from `rb_instance_new`.
 enum rb_status rb_instance_step(struct rb_instance *inst, double h);
 
-// The outputs at the instance's current time.
+// The outputs at the instance's current time. Never a non-finite value with
+// `RB_STATUS_OK`: one is `RB_STATUS_MODEL_ERROR` naming the output (nothing is written).
 //
 // # Safety
 // `inst` from `rb_instance_new`; `out` a writable `rb_outputs`.
@@ -396,8 +407,14 @@ enum rb_status rb_instance_outputs(const struct rb_instance *inst, struct rb_out
 // `inst` from `rb_instance_new`; `name` a NUL-terminated string.
 enum rb_status rb_instance_set_input(struct rb_instance *inst, const char *name, double value);
 
-// One output by its FMI name (any output of docs/INTERFACE.md, e.g. `hub.force[3]`,
-// `root.flap_angle`) at the instance's current time, into `*out`.
+// Any Real variable by its FMI name (docs/variables.md) at the instance's current time,
+// into `*out`: an output (`hub.force[3]`, `root.flap_angle`), an input (`aero.V_inf`), a
+// Real parameter (`blade.length`), a calculated parameter (`freq.lag[1]`, `rotor.pitch_trim`) or a
+// state (`modes.q[1]`); the variable table the FMU declares, read as fmi2GetReal reads it.
+// An unknown name, or an Integer, Boolean or String variable, is
+// `RB_STATUS_INVALID_ARGUMENT`. A non-finite output or state is `RB_STATUS_MODEL_ERROR`
+// naming it (`*out` not written); a calculated parameter may be NaN where its description
+// says so (e.g. `freq.lag[1]` of the paper's blade, which has no lag field), as over FMI.
 //
 // # Safety
 // `inst` from `rb_instance_new`; `name` a NUL-terminated string; `out` writable.
@@ -418,8 +435,9 @@ void rb_instance_free(struct rb_instance *inst);
 // Create a time-domain instance of the configuration at `start_time` (s) with the inputs
 // `names[i]` = `values[i]` (FMI names, e.g. "hub.velocity[1]"; the others at their
 // defaults) at initialization — what `trim.mode` trims at. `n` may be 0 (then `names` and
-// `values` may be NULL): as `rb_instance_new`. On failure `*out` is NULL and
-// `rb_last_error` names the variable and value.
+// `values` may be NULL): as `rb_instance_new`. An unknown name, a name given twice or a
+// value out of its input's range is `RB_STATUS_INVALID_ARGUMENT`. On failure `*out` is
+// NULL and `rb_last_error` names the variable and value.
 //
 // # Safety
 // `cfg` from `rb_config_new`; `names` and `values` readable arrays of `n` (NUL-terminated
@@ -433,7 +451,8 @@ enum rb_status rb_instance_new_at(const struct rb_config *cfg,
 
 // The instance's linear model in multiblade coordinates at its current state
 // (`samples` = 1) or averaged over `samples` (1…360) azimuths of the next revolution along
-// its own response (the instance does not move); docs/model.md §9. Free `*out` with
+// its own response (the instance does not move); docs/model.md §9. A `samples` out of
+// 1…360, or above 1 on a rotor at rest, is `RB_STATUS_INVALID_ARGUMENT`. Free `*out` with
 // `rb_linearization_free`.
 //
 // # Safety

@@ -8,6 +8,7 @@
 
 use crate::model::variables::{self, Access, Causality};
 use crate::model::{Input, Inputs, Model, Parameters};
+use crate::numeric::short::Short;
 use crate::section::airfoil::Naca;
 use crate::section::geometry::AirfoilSection;
 use crate::section::laminate::parse_layup;
@@ -465,6 +466,9 @@ pub unsafe extern "C" fn rb_paper_frequencies(
         if out.is_null() {
             return fail(RbStatus::InvalidArgument, "out is NULL");
         }
+        if let Err(s) = check_omega(omega) {
+            return s;
+        }
         let mut params = cfg.params.clone();
         params.omega = omega;
         let section = match section_of(&params) {
@@ -503,6 +507,21 @@ fn mode_index(m: &RbModes, i: usize) -> Result<usize, RbStatus> {
     }
 }
 
+/// The argument `omega` (rad/s) of `rb_paper_frequencies` and `rb_modal_analysis`: finite
+/// and ≥ 0, else the argument's error.
+fn check_omega(omega: f64) -> Result<(), RbStatus> {
+    if omega.is_finite() && omega >= 0.0 {
+        return Ok(());
+    }
+    Err(fail(
+        RbStatus::InvalidArgument,
+        format!(
+            "omega (rotor.omega) = {}: must be finite and zero or positive, rad/s",
+            Short(omega)
+        ),
+    ))
+}
+
 /// The finite-element modes of the configuration at rotor speed `omega` and pitch `pitch`.
 fn modal_analysis(
     params: &Parameters,
@@ -510,16 +529,14 @@ fn modal_analysis(
     pitch: f64,
     n_modes: usize,
 ) -> Result<RbModes, RbStatus> {
-    if !(omega.is_finite() && omega >= 0.0) {
-        return Err(fail(
-            RbStatus::InvalidArgument,
-            format!("omega (rotor.omega) = {omega}: must be finite and zero or positive, rad/s"),
-        ));
-    }
+    check_omega(omega)?;
     if !pitch.is_finite() {
         return Err(fail(
             RbStatus::InvalidArgument,
-            format!("pitch (rotor.pitch) = {pitch}: must be finite, rad"),
+            format!(
+                "pitch (rotor.pitch) = {}: must be finite, rad",
+                Short(pitch)
+            ),
         ));
     }
     let mut params = params.clone();
@@ -665,7 +682,11 @@ pub unsafe extern "C" fn rb_modes_shape(
         {
             return fail(
                 RbStatus::InvalidArgument,
-                format!("x[{k}] = {xk}: station outside the blade [0, blade.length = {l}] m"),
+                format!(
+                    "x[{k}] = {}: station outside the blade [0, blade.length = {}] m",
+                    Short(xk),
+                    Short(l)
+                ),
             );
         }
         let phi = m.modes.shapes.column(i).into_owned();
@@ -845,22 +866,21 @@ pub unsafe extern "C" fn rb_modes_free(m: *mut RbModes) {
 
 // ---- Section geometry -----------------------------------------------------------------
 
-/// Which contour of the section `rb_section_outline` returns.
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum RbContour {
-    /// The outer airfoil profile.
-    Outer = 0,
-    /// The shell's reference (mid) curve, offset h/2 inward.
-    Mid = 1,
-    /// The inner contour of the shell (the core's boundary), offset h inward.
-    Inner = 2,
-}
+/// `rb_section_outline`'s `contour`: the outer airfoil profile.
+pub const RB_CONTOUR_OUTER: i32 = 0;
+/// `rb_section_outline`'s `contour`: the shell's reference (mid) curve, offset h/2 inward.
+pub const RB_CONTOUR_MID: i32 = 1;
+/// `rb_section_outline`'s `contour`: the inner contour of the shell (the core's boundary),
+/// offset h inward.
+pub const RB_CONTOUR_INNER: i32 = 2;
 
 /// A closed contour of the configuration's cross-section (`blade.airfoil`, `blade.chord`,
 /// `shell.thickness`), as (x, y) pairs in metres, leading edge at the origin, chord along x:
-/// `xy[2k]`, `xy[2k+1]`. Writes at most `capacity` points and sets `*n` to the number the
-/// contour has (call with `capacity` = 0 to ask).
+/// `xy[2k]`, `xy[2k+1]`. `contour` is `RB_CONTOUR_OUTER` (0), `RB_CONTOUR_MID` (1) or
+/// `RB_CONTOUR_INNER` (2); any other value is `RB_STATUS_INVALID_ARGUMENT` (an integer, not
+/// a C enum, so that a caller's out-of-range value is an error, not undefined behaviour).
+/// Writes at most `capacity` points and sets `*n` to the number the contour has (call with
+/// `capacity` = 0 to ask).
 ///
 /// # Safety
 /// `cfg` from `rb_config_new`; `xy` writable for 2·`capacity` doubles (or NULL when
@@ -868,7 +888,7 @@ pub enum RbContour {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn rb_section_outline(
     cfg: *const RbConfig,
-    contour: RbContour,
+    contour: i32,
     xy: *mut f64,
     capacity: usize,
     n: *mut usize,
@@ -879,6 +899,15 @@ pub unsafe extern "C" fn rb_section_outline(
             Ok(c) => c,
             Err(s) => return s,
         };
+        if !(RB_CONTOUR_OUTER..=RB_CONTOUR_INNER).contains(&contour) {
+            return fail(
+                RbStatus::InvalidArgument,
+                format!(
+                    "contour = {contour}: must be RB_CONTOUR_OUTER (0), RB_CONTOUR_MID (1) or \
+                     RB_CONTOUR_INNER (2)"
+                ),
+            );
+        }
         if n.is_null() || (xy.is_null() && capacity > 0) {
             return fail(
                 RbStatus::InvalidArgument,
@@ -897,9 +926,9 @@ pub unsafe extern "C" fn rb_section_outline(
             Err(e) => return fail(RbStatus::ModelError, e),
         };
         let poly = match contour {
-            RbContour::Outer => air.outer.polygon(),
-            RbContour::Mid => air.mid.polygon(),
-            RbContour::Inner => air.inner.polygon(),
+            RB_CONTOUR_OUTER => air.outer.polygon(),
+            RB_CONTOUR_MID => air.mid.polygon(),
+            _ => air.inner.polygon(),
         };
         // SAFETY: checked non-null out parameter.
         unsafe { *n = poly.len() };

@@ -286,7 +286,7 @@ fn linearization_through_the_c_api() {
         );
         assert_eq!(
             rb_instance_linearize(inst, 0, &mut lin),
-            RbStatus::ModelError
+            RbStatus::InvalidArgument
         );
         assert!(last_error().contains("samples = 0"), "{}", last_error());
         assert_eq!(

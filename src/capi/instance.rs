@@ -2,24 +2,37 @@
 //! outputs by struct or by FMI name.
 
 use super::*;
+use crate::model::limits;
+use crate::numeric::short::Short;
 
 /// Opaque time-domain instance: the blade's modal forced response.
 pub struct RbInstance {
     model: Model,
+    /// Why the instance stopped: a step left its state not finite. Every later call but
+    /// `rb_instance_time` and `rb_instance_free` then fails with this message.
+    stopped: Option<String>,
 }
 
 impl RbInstance {
-    /// A model of `params` initialized at `inputs`.
+    /// A model of `params` initialized at `inputs`, at `start` (s, within the model's clock,
+    /// [`limits::check_time`]).
     pub(super) fn at(params: Parameters, inputs: Inputs, start: f64) -> Result<Self, RbStatus> {
-        if !start.is_finite() {
-            return Err(fail(
-                RbStatus::InvalidArgument,
-                format!("start_time = {start} is not finite"),
-            ));
-        }
+        limits::check_time("start_time", start)
+            .map_err(|e| fail(RbStatus::InvalidArgument, e.0))?;
         Model::new(params, inputs, start)
-            .map(|model| RbInstance { model })
+            .map(|model| RbInstance {
+                model,
+                stopped: None,
+            })
             .map_err(|e| fail(RbStatus::ModelError, e.0))
+    }
+
+    /// `Ok` unless the instance stopped (then the error saying why).
+    fn running(&self) -> Result<(), RbStatus> {
+        match &self.stopped {
+            None => Ok(()),
+            Some(why) => Err(fail(RbStatus::ModelError, why.clone())),
+        }
     }
 
     /// The model.
@@ -73,6 +86,27 @@ pub struct RbOutputs {
     pub root_lag_moment: f64,
 }
 
+impl RbOutputs {
+    /// Every field with its FMI name.
+    fn fields(&self) -> [(&'static str, f64); 13] {
+        [
+            ("tip.w", self.tip_w),
+            ("tip.w_dot", self.tip_w_dot),
+            ("tip.theta", self.tip_theta),
+            ("tip.theta_dot", self.tip_theta_dot),
+            ("root.shear", self.root_shear),
+            ("root.flap_moment", self.root_flap_moment),
+            ("root.torque", self.root_torque),
+            ("aero.lift", self.aero_lift),
+            ("rotor.pitch", self.pitch),
+            ("tip.v", self.tip_v),
+            ("tip.v_dot", self.tip_v_dot),
+            ("root.inplane_shear", self.root_inplane_shear),
+            ("root.lag_moment", self.root_lag_moment),
+        ]
+    }
+}
+
 impl From<&crate::response::Outputs> for RbOutputs {
     fn from(o: &crate::response::Outputs) -> RbOutputs {
         let &crate::response::Outputs {
@@ -121,21 +155,32 @@ pub extern "C" fn rb_inputs_default() -> RbInputs {
     }
 }
 
+/// The instance behind `p`, unless it is NULL or stopped.
+///
 /// SAFETY: `p` is NULL or from `rb_instance_new`.
 unsafe fn instance_mut<'a>(p: *mut RbInstance) -> Result<&'a mut RbInstance, RbStatus> {
     // SAFETY: the caller's contract.
-    unsafe { p.as_mut() }.ok_or_else(|| fail(RbStatus::InvalidArgument, "instance is NULL"))
+    let inst =
+        unsafe { p.as_mut() }.ok_or_else(|| fail(RbStatus::InvalidArgument, "instance is NULL"))?;
+    inst.running()?;
+    Ok(inst)
 }
 
+/// The instance behind `p`, unless it is NULL or stopped.
+///
 /// SAFETY: `p` is NULL or from `rb_instance_new`.
 pub(super) unsafe fn instance_ref<'a>(p: *const RbInstance) -> Result<&'a RbInstance, RbStatus> {
     // SAFETY: the caller's contract.
-    unsafe { p.as_ref() }.ok_or_else(|| fail(RbStatus::InvalidArgument, "instance is NULL"))
+    let inst =
+        unsafe { p.as_ref() }.ok_or_else(|| fail(RbStatus::InvalidArgument, "instance is NULL"))?;
+    inst.running()?;
+    Ok(inst)
 }
 
-/// Create a time-domain instance of the configuration at `start_time` (s), with the default
-/// inputs (`rb_inputs_default()`) and the initial shape of Eqs. 30–31. On failure `*out`
-/// is NULL and `rb_last_error` names the variable and value.
+/// Create a time-domain instance of the configuration at `start_time` (s; finite, |t| ≤ 1e12
+/// s, the clock the FMU has too), with the default inputs (`rb_inputs_default()`) and the
+/// initial shape of Eqs. 30–31. On failure `*out` is NULL and `rb_last_error` names the
+/// variable and value (`RB_STATUS_INVALID_ARGUMENT` for a `start_time` out of range).
 ///
 /// # Safety
 /// `cfg` from `rb_config_new`; `out` a writable pointer.
@@ -181,7 +226,13 @@ pub unsafe extern "C" fn rb_instance_set_inputs(
     })
 }
 
-/// Advance by `h` seconds (h > 0), exactly for the held inputs.
+/// Advance by `h` seconds, exactly for the held inputs. `h` must be positive and finite, and
+/// the step must end within |t| ≤ 1e12 s (the model's clock, the FMU's too) and move the
+/// clock (above its resolution at the current time); otherwise
+/// `RB_STATUS_INVALID_ARGUMENT`, nothing has moved and the instance stays usable. A step
+/// that leaves the state not finite returns `RB_STATUS_MODEL_ERROR` naming the state and
+/// its value, and stops the instance: every later call on it but `rb_instance_time` and
+/// `rb_instance_free` fails with that message (free it and create a new one).
 ///
 /// # Safety
 /// `inst` from `rb_instance_new`.
@@ -193,20 +244,31 @@ pub unsafe extern "C" fn rb_instance_step(inst: *mut RbInstance, h: f64) -> RbSt
             Ok(i) => i,
             Err(s) => return s,
         };
-        if !(h > 0.0 && h.is_finite()) {
-            return fail(
-                RbStatus::InvalidArgument,
-                format!("h = {h}: the step must be positive and finite"),
-            );
+        let t = inst.model.time();
+        if let Err(e) = limits::check_step("h", t, h) {
+            return fail(RbStatus::InvalidArgument, e.0);
         }
-        match inst.model.step(h) {
-            Ok(()) => RbStatus::Ok,
-            Err(e) => fail(RbStatus::ModelError, e.0),
+        if let Err(e) = inst.model.step(h) {
+            return fail(RbStatus::ModelError, e.0);
+        }
+        match inst.model.non_finite_state() {
+            None => RbStatus::Ok,
+            Some(what) => {
+                let why = format!(
+                    "the step h = {} from t = {} s left the state not finite ({what}): the \
+                     instance is stopped; free it and create a new one",
+                    Short(h),
+                    Short(t)
+                );
+                inst.stopped = Some(why.clone());
+                fail(RbStatus::ModelError, why)
+            }
         }
     })
 }
 
-/// The outputs at the instance's current time.
+/// The outputs at the instance's current time. Never a non-finite value with
+/// `RB_STATUS_OK`: one is `RB_STATUS_MODEL_ERROR` naming the output (nothing is written).
 ///
 /// # Safety
 /// `inst` from `rb_instance_new`; `out` a writable `rb_outputs`.
@@ -224,11 +286,15 @@ pub unsafe extern "C" fn rb_instance_outputs(
         if out.is_null() {
             return fail(RbStatus::InvalidArgument, "out is NULL");
         }
-        // Blade 1's own outputs alone: rb_outputs holds no others (issue 14).
+        // Blade 1's own outputs alone: rb_outputs holds no others.
         let mut o = crate::response::Outputs::default();
         inst.model.own_outputs_into(&mut o);
+        let o = RbOutputs::from(&o);
+        if let Some((name, v)) = o.fields().into_iter().find(|(_, v)| !v.is_finite()) {
+            return not_finite(inst, name, v);
+        }
         // SAFETY: checked non-null; the caller's writable struct.
-        unsafe { *out = (&o).into() };
+        unsafe { *out = o };
         RbStatus::Ok
     })
 }
@@ -276,8 +342,14 @@ pub unsafe extern "C" fn rb_instance_set_input(
     })
 }
 
-/// One output by its FMI name (any output of docs/INTERFACE.md, e.g. `hub.force[3]`,
-/// `root.flap_angle`) at the instance's current time, into `*out`.
+/// Any Real variable by its FMI name (docs/variables.md) at the instance's current time,
+/// into `*out`: an output (`hub.force[3]`, `root.flap_angle`), an input (`aero.V_inf`), a
+/// Real parameter (`blade.length`), a calculated parameter (`freq.lag[1]`, `rotor.pitch_trim`) or a
+/// state (`modes.q[1]`); the variable table the FMU declares, read as fmi2GetReal reads it.
+/// An unknown name, or an Integer, Boolean or String variable, is
+/// `RB_STATUS_INVALID_ARGUMENT`. A non-finite output or state is `RB_STATUS_MODEL_ERROR`
+/// naming it (`*out` not written); a calculated parameter may be NaN where its description
+/// says so (e.g. `freq.lag[1]` of the paper's blade, which has no lag field), as over FMI.
 ///
 /// # Safety
 /// `inst` from `rb_instance_new`; `name` a NUL-terminated string; `out` writable.
@@ -301,16 +373,55 @@ pub unsafe extern "C" fn rb_instance_output(
         if out.is_null() {
             return fail(RbStatus::InvalidArgument, "out is NULL");
         }
-        let Some(Access::Output(get)) = variables::by_name(name).map(|v| v.access) else {
+        let Some(v) = variables::by_name(name) else {
             return fail(
                 RbStatus::InvalidArgument,
-                format!("{name} is not an output"),
+                format!("\"{name}\" is not a variable of RotorBlade"),
             );
         };
+        let m = &inst.model;
+        let value = match v.access {
+            Access::Real(get, _) => get(m.params()),
+            Access::Input(k) => m.inputs()[k],
+            Access::Calculated(get, i) => get(m, i),
+            Access::Output(get) => get.of(&m.outputs()),
+            Access::Local(get, i) => get(m, i),
+            Access::Integer(..)
+            | Access::CalculatedInteger(..)
+            | Access::Boolean(..)
+            | Access::String(..) => {
+                return fail(
+                    RbStatus::InvalidArgument,
+                    format!(
+                        "{name} is not a Real variable (rb_instance_output reads Real ones; \
+                         its type is {:?})",
+                        v.base_type()
+                    ),
+                );
+            }
+        };
+        // The calculated parameters document their NaN ("not applicable"), as over FMI.
+        if !value.is_finite() && !matches!(v.access, Access::Calculated(..)) {
+            return not_finite(inst, name, value);
+        }
         // SAFETY: checked non-null; the caller's writable double.
-        unsafe { *out = get.of(&inst.model.outputs()) };
+        unsafe { *out = value };
         RbStatus::Ok
     })
+}
+
+/// The error of a non-finite output or state `name` = `value` (cold: out of the reads' way).
+#[cold]
+fn not_finite(inst: &RbInstance, name: &str, value: f64) -> RbStatus {
+    fail(
+        RbStatus::ModelError,
+        format!(
+            "{name} = {} at t = {} s: not finite (the parameters and inputs lie outside what \
+             the model represents)",
+            Short(value),
+            Short(inst.model.time())
+        ),
+    )
 }
 
 /// The instance's current time, s (NaN for NULL).
@@ -334,3 +445,6 @@ pub unsafe extern "C" fn rb_instance_free(inst: *mut RbInstance) {
         drop(unsafe { Box::from_raw(inst) });
     }
 }
+
+#[cfg(test)]
+mod tests;

@@ -24,8 +24,9 @@ pub const RB_LINEAR_OUTPUT: i32 = 2;
 /// Create a time-domain instance of the configuration at `start_time` (s) with the inputs
 /// `names[i]` = `values[i]` (FMI names, e.g. "hub.velocity[1]"; the others at their
 /// defaults) at initialization — what `trim.mode` trims at. `n` may be 0 (then `names` and
-/// `values` may be NULL): as `rb_instance_new`. On failure `*out` is NULL and
-/// `rb_last_error` names the variable and value.
+/// `values` may be NULL): as `rb_instance_new`. An unknown name, a name given twice or a
+/// value out of its input's range is `RB_STATUS_INVALID_ARGUMENT`. On failure `*out` is
+/// NULL and `rb_last_error` names the variable and value.
 ///
 /// # Safety
 /// `cfg` from `rb_config_new`; `names` and `values` readable arrays of `n` (NUL-terminated
@@ -47,11 +48,22 @@ pub unsafe extern "C" fn rb_instance_new_at(
                 return Err(fail(RbStatus::InvalidArgument, "names or values is NULL"));
             }
             let mut inputs = Inputs::default();
+            // Where each input was given (a second value would silently replace the first).
+            let mut given = [None; crate::model::N_INPUTS];
             for i in 0..n {
                 // The caller's arrays of n.
                 let (p, v) = (*names.add(i), *values.add(i));
                 let name = text(p, &format!("names[{i}]"))?;
-                inputs[input_named(name)?] = v;
+                let k = input_named(name)?;
+                if let Some(first) = given[k.index()].replace(i) {
+                    return Err(fail(
+                        RbStatus::InvalidArgument,
+                        format!(
+                            "names[{i}] = \"{name}\" repeats names[{first}]: give each input once"
+                        ),
+                    ));
+                }
+                inputs[k] = v;
             }
             // Finite and within range, as rb_instance_set_input has them (the input named).
             inputs
@@ -64,7 +76,8 @@ pub unsafe extern "C" fn rb_instance_new_at(
 
 /// The instance's linear model in multiblade coordinates at its current state
 /// (`samples` = 1) or averaged over `samples` (1…360) azimuths of the next revolution along
-/// its own response (the instance does not move); docs/model.md §9. Free `*out` with
+/// its own response (the instance does not move); docs/model.md §9. A `samples` out of
+/// 1…360, or above 1 on a rotor at rest, is `RB_STATUS_INVALID_ARGUMENT`. Free `*out` with
 /// `rb_linearization_free`.
 ///
 /// # Safety
@@ -79,9 +92,13 @@ pub unsafe extern "C" fn rb_instance_linearize(
     unsafe {
         new_object(out, || {
             let inst = instance_ref(inst)?;
+            let samples = samples as usize;
+            inst.model()
+                .check_samples(samples)
+                .map_err(|e| fail(RbStatus::InvalidArgument, e.0))?;
             let lin = inst
                 .model()
-                .linearize(samples as usize)
+                .linearize(samples)
                 .map_err(|e| fail(RbStatus::ModelError, e.0))?;
             let c = |v: &[String]| -> Vec<CString> {
                 v.iter()

@@ -159,10 +159,10 @@ impl Model {
         (t, td)
     }
 
-    /// The linear model in multiblade coordinates at the current state (`samples` = 1), or
-    /// averaged over `samples` equally spaced azimuths of the next revolution (module
-    /// documentation).
-    pub fn linearize(&self, samples: usize) -> Result<Linearization, ModelError> {
+    /// `Ok` if [`Model::linearize`] takes `samples` (1..=[`MAX_SAMPLES`]; more than one only
+    /// on a turning rotor), else the error naming it, its value and the range: the caller's
+    /// argument, checked before any work.
+    pub fn check_samples(&self, samples: usize) -> Result<(), ModelError> {
         if samples == 0 || samples > MAX_SAMPLES {
             return Err(ModelError(format!(
                 "samples = {samples}: must lie in 1..={MAX_SAMPLES}"
@@ -175,6 +175,14 @@ impl Model {
                 self.params.omega
             )));
         }
+        Ok(())
+    }
+
+    /// The linear model in multiblade coordinates at the current state (`samples` = 1), or
+    /// averaged over `samples` equally spaced azimuths of the next revolution (module
+    /// documentation).
+    pub fn linearize(&self, samples: usize) -> Result<Linearization, ModelError> {
+        self.check_samples(samples)?;
         let gets: Vec<variables::OutputGet> = OUTPUTS
             .iter()
             .map(|name| match variables::by_name(name).map(|v| v.access) {
