@@ -87,22 +87,39 @@ pub struct RbOutputs {
 }
 
 impl RbOutputs {
-    /// Every field with its FMI name.
-    fn fields(&self) -> [(&'static str, f64); 13] {
+    /// The FMI names of [`RbOutputs::values`].
+    const NAMES: [&'static str; 13] = [
+        "tip.w",
+        "tip.w_dot",
+        "tip.theta",
+        "tip.theta_dot",
+        "root.shear",
+        "root.flap_moment",
+        "root.torque",
+        "aero.lift",
+        "rotor.pitch",
+        "tip.v",
+        "tip.v_dot",
+        "root.inplane_shear",
+        "root.lag_moment",
+    ];
+
+    /// Every field, in declaration order.
+    fn values(&self) -> [f64; 13] {
         [
-            ("tip.w", self.tip_w),
-            ("tip.w_dot", self.tip_w_dot),
-            ("tip.theta", self.tip_theta),
-            ("tip.theta_dot", self.tip_theta_dot),
-            ("root.shear", self.root_shear),
-            ("root.flap_moment", self.root_flap_moment),
-            ("root.torque", self.root_torque),
-            ("aero.lift", self.aero_lift),
-            ("rotor.pitch", self.pitch),
-            ("tip.v", self.tip_v),
-            ("tip.v_dot", self.tip_v_dot),
-            ("root.inplane_shear", self.root_inplane_shear),
-            ("root.lag_moment", self.root_lag_moment),
+            self.tip_w,
+            self.tip_w_dot,
+            self.tip_theta,
+            self.tip_theta_dot,
+            self.root_shear,
+            self.root_flap_moment,
+            self.root_torque,
+            self.aero_lift,
+            self.pitch,
+            self.tip_v,
+            self.tip_v_dot,
+            self.root_inplane_shear,
+            self.root_lag_moment,
         ]
     }
 }
@@ -290,8 +307,11 @@ pub unsafe extern "C" fn rb_instance_outputs(
         let mut o = crate::response::Outputs::default();
         inst.model.own_outputs_into(&mut o);
         let o = RbOutputs::from(&o);
-        if let Some((name, v)) = o.fields().into_iter().find(|(_, v)| !v.is_finite()) {
-            return not_finite(inst, name, v);
+        let values = o.values();
+        // Branch-free on the way that succeeds; the name is looked for only on failure.
+        if !values.iter().fold(true, |ok, v| ok & v.is_finite()) {
+            let k = values.iter().position(|v| !v.is_finite()).unwrap_or(0);
+            return not_finite(inst, RbOutputs::NAMES[k], values[k]);
         }
         // SAFETY: checked non-null; the caller's writable struct.
         unsafe { *out = o };

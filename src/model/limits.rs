@@ -4,7 +4,7 @@
 //! step ([`Model::non_finite_state`]). Nothing here knows of FMI or C: the caller passes the
 //! name its user knows the value by (`startTime`, `start_time`, `h`, …).
 
-use super::{Model, ModelError};
+use super::{Dynamics, Model, ModelError};
 use crate::numeric::short::Short;
 
 /// Largest |time| the model accepts, s (ours; about 31 700 years from the epoch): beyond it
@@ -59,6 +59,25 @@ impl Model {
     /// velocity and inflow state is finite. A shell checks it after a step: a state that
     /// overflowed is an error, never outputs of NaN reported as a success.
     pub fn non_finite_state(&self) -> Option<String> {
+        // One pass over the state's arrays without a branch per value (the check follows
+        // every step); the search for the value to name only on failure.
+        let blades = self.blades.iter().fold(true, |ok, d| {
+            ok & match d {
+                Dynamics::Paper(r) => r.state_is_finite(),
+                Dynamics::Flight(f) => f.y().iter().all(|x| x.is_finite()),
+            }
+        });
+        let nu = self.inflow.as_ref().map_or([0.0; 3], |d| d.nu);
+        if blades & nu.iter().all(|x| x.is_finite()) & self.time.is_finite() {
+            return None;
+        }
+        self.name_non_finite_state()
+    }
+
+    /// The search of [`Model::non_finite_state`] for the value to name (out of line).
+    #[cold]
+    #[inline(never)]
+    fn name_non_finite_state(&self) -> Option<String> {
         for (b, d) in self.blades.iter().enumerate() {
             for i in 0..d.n_modes() {
                 let (q, v) = d.pair(i);

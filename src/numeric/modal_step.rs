@@ -99,6 +99,21 @@ impl State {
         &self.v[..self.n]
     }
 
+    /// Whether every qᵢ and q̇ᵢ is finite: x·0 is 0 for a finite x and NaN otherwise, summed
+    /// in [`LANES`] independent lanes over the padded blocks (one vector operation a block,
+    /// cheap enough to follow every step).
+    pub fn is_finite(&self) -> bool {
+        let mut acc = [0.0; LANES];
+        for xs in [&self.q, &self.v] {
+            for block in xs.chunks_exact(LANES) {
+                for k in 0..LANES {
+                    acc[k] += block[k] * 0.0;
+                }
+            }
+        }
+        acc == [0.0; LANES]
+    }
+
     /// Every mode's (qᵢ, q̇ᵢ).
     pub fn pairs(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
         self.q().iter().copied().zip(self.v().iter().copied())

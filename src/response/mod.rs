@@ -631,6 +631,11 @@ impl Response {
         self.x.pairs()
     }
 
+    /// Whether every modal coordinate and velocity is finite.
+    pub fn state_is_finite(&self) -> bool {
+        self.x.is_finite()
+    }
+
     /// The modal state (qᵢ, q̇ᵢ) of kept mode `i`.
     pub fn pair(&self, i: usize) -> (f64, f64) {
         self.x.get(i)

@@ -56,3 +56,30 @@ fn a_non_finite_state_is_an_error_and_stops_the_instance() {
     }
     assert!(o.tip_w.is_finite());
 }
+
+/// Forward flight: never OK with the state not finite either, and the state check names it.
+#[test]
+fn a_non_finite_forward_flight_state_is_named_too() {
+    let mut params = Parameters::default();
+    let Some(Access::Integer(_, set)) = variables::by_name("aero.model").map(|v| v.access) else {
+        panic!("aero.model is an Integer parameter");
+    };
+    set(&mut params, 3).expect("aero.model = 3 (forward flight)");
+    let mut inst = RbInstance::at(params, Inputs::default(), 0.0).expect("a forward-flight model");
+    assert!(inst.model.is_flight());
+    inst.model
+        .set_state_value(variables::MAX_MODES, f64::INFINITY);
+    let p: *mut RbInstance = &mut inst;
+    let mut o = RbOutputs::default();
+    // SAFETY: p points at a live instance; o writable.
+    unsafe {
+        // The forward-flight integrator itself refuses the step (its message is its own).
+        assert_eq!(rb_instance_step(p, 1e-3), RbStatus::ModelError);
+        assert_eq!(rb_instance_outputs(p, &mut o), RbStatus::ModelError);
+    }
+    assert!(error().contains("not finite"), "{}", error());
+    assert_eq!(
+        inst.model.non_finite_state().as_deref(),
+        Some("q_dot of mode 1 of blade 1 = inf")
+    );
+}
