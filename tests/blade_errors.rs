@@ -56,7 +56,7 @@ fn bmodes_negative_or_zero_stiffness_and_mass() {
         "/m/sec.dat",
         9,
         c,
-        &["flap_stiffness", "-771880000", "> 0", "station 4"],
+        &["flap_stiffness", "-7.7188e8", "> 0", "station 4"],
     );
     let bad = edit(&t, 10, "127.19E+06", "0.0E+00");
     let c = col(&bad, 10, "0.0E+00");

@@ -175,11 +175,11 @@ fn a_bmi_rotor_speed_of_1e7_rpm_is_refused_at_rot_rpm() {
         BMI_MEM,
         7,
         1,
-        &["rot_rpm = 10000000", "m/s", "radius = 31.623"],
+        &["rot_rpm = 1e7", "m/s", "radius = 31.623"],
     );
     let (dir, b) = on_disk("rpm", &bad, &text(SEC));
     let m = model_error(&b);
-    has_all(&m, &[&format!("{}:7:1", b.display()), "rot_rpm = 10000000"]);
+    has_all(&m, &[&format!("{}:7:1", b.display()), "rot_rpm = 1e7"]);
     assert!(!m.contains("definite"), "{m}");
     std::fs::remove_dir_all(dir).unwrap();
     // A fast but real rotor (a 31.6 m blade at 300 m/s, 90.6 rpm) is fine.

@@ -21,8 +21,9 @@
 
 use super::error::BladeFileError;
 use super::table::{BladeTable, Field, Station};
-use super::text::{Cells, Ctx, Cursor, Reader, Tok, blank_station, lines, real, short, tokens};
+use super::text::{Cells, Ctx, Cursor, Reader, Tok, blank_station, lines, real, tokens};
 use super::{BladeFile, Format};
+use crate::numeric::short::Short;
 use std::path::{Path, PathBuf};
 
 /// BModes' tip-mass block, SI units, in BModes' tip-section axes (offsets positive aft like
@@ -310,7 +311,7 @@ pub(crate) fn parse_main(
         ctx,
         &rpm_tok,
         rpm >= 0.0,
-        format!("rot_rpm = {} must be >= 0", short(rpm)),
+        format!("rot_rpm = {} must be >= 0", Short(rpm)),
     )?;
     let (rpm_mult, t) = cur.real("rpm_mult")?;
     check(
@@ -335,10 +336,10 @@ pub(crate) fn parse_main(
         format!(
             "rot_rpm = {} (x rpm_mult = {}) turns the tip (radius = {}) at {} m/s, beyond \
              the {MAX_TIP_SPEED} m/s (about Mach 3) of any rotor blade",
-            short(rpm),
-            short(rpm_mult),
-            short(radius),
-            short(tip_speed)
+            Short(rpm),
+            Short(rpm_mult),
+            Short(radius),
+            Short(tip_speed)
         ),
     )?;
     let (hub_radius, t) = cur.real("hub_rad")?;
@@ -359,7 +360,7 @@ pub(crate) fn parse_main(
         precone.abs() < 90.0,
         format!(
             "precone = {} deg must lie strictly within (-90, 90) deg",
-            short(precone)
+            Short(precone)
         ),
     )?;
     let (pitch, t) = cur.real("bl_thp")?;
@@ -379,7 +380,7 @@ pub(crate) fn parse_main(
             "hub_conn = {}{}: only hub_conn = 1 (cantilevered: the root clamped in all six \
              degrees of freedom) is supported; other root conditions would be computed as \
              cantilevered",
-            short(hub_conn),
+            Short(hub_conn),
             other.unwrap_or(" (BModes knows 1 to 4)")
         ),
     )?;

@@ -14,6 +14,7 @@
 //!   feather, +13.3° at the root of the NREL 5 MW blade in both files).
 
 use super::error::TableError;
+use crate::numeric::short::Short;
 pub use crate::structure::section_properties::BeamSection;
 
 /// A section at a span fraction.
@@ -153,11 +154,6 @@ pub fn range(field: Field) -> (f64, f64) {
     }
 }
 
-/// `v` for a message: short (at most 6 significant digits), never hundreds of digits.
-fn short(v: f64) -> String {
-    super::text::short(v)
-}
-
 /// A validated blade table: ≥ 2 stations, the first at 0, the last at 1, strictly increasing,
 /// every value finite, mass and flap/lag stiffness > 0, torsion (axial) stiffness > 0 when
 /// `has_torsion` (`has_axial`) and 0 otherwise, inertias ≥ 0.
@@ -262,7 +258,7 @@ impl BladeTable {
                         Some(false) => "must be 0 when the table has no such column",
                         None => "must be >= 0",
                     };
-                    return Err(err(i, f, v, format!("{} = {} {rule}", f.name(), short(v))));
+                    return Err(err(i, f, v, format!("{} = {} {rule}", f.name(), Short(v))));
                 }
                 let (low, high) = range(f);
                 if v != 0.0 && !(low..=high).contains(&v.abs()) {
@@ -278,9 +274,9 @@ impl BladeTable {
                         Field::SpanFraction => "",
                     };
                     let bound = if low > 0.0 {
-                        format!("between {} and {}{unit}", short(low), short(high))
+                        format!("between {} and {}{unit}", Short(low), Short(high))
                     } else {
-                        format!("at most {}{unit} in magnitude", short(high))
+                        format!("at most {}{unit} in magnitude", Short(high))
                     };
                     return Err(err(
                         i,
@@ -290,7 +286,7 @@ impl BladeTable {
                             "{} = {}{unit} is outside the physically meaningful range: it must \
                              be {bound}",
                             f.name(),
-                            short(v)
+                            Short(v)
                         ),
                     ));
                 }

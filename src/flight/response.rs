@@ -52,7 +52,7 @@ use super::strip::Strip;
 use crate::model::work;
 use crate::model::{Input, Inputs};
 use crate::numeric::lawson::{Lawson4, NonFinite};
-use crate::numeric::short;
+use crate::numeric::short::Short;
 use crate::response::{Functionals, ResponseError, Sums, natural_frequencies};
 use crate::structure::fem::{FeModel, Field, Modes};
 use nalgebra::{DVector, Vector3};
@@ -97,8 +97,8 @@ pub(crate) fn non_finite_message(nf: &NonFinite, n: usize, blades: usize) -> Str
         "{what} is {} at t = {} s: the state or the loads are no longer finite (the \
          response diverges, or the inputs drive the loads past the range of double \
          precision)",
-        short(nf.value),
-        short(nf.time)
+        Short(nf.value),
+        Short(nf.time)
     )
 }
 
@@ -697,8 +697,8 @@ impl FlightResponse {
                     &format!(
                         "the forward-flight step from t = {} s over {} s (a pass of {n} \
                          sub-steps, {} modes at {} stations)",
-                        work::short(t),
-                        work::short(h),
+                        Short(t),
+                        Short(h),
                         self.n,
                         self.stations.len()
                     ),
@@ -719,8 +719,8 @@ impl FlightResponse {
             let err = result.map_err(|nf| {
                 ResponseError(format!(
                     "the forward-flight step from t = {} s over {} s stopped: {}",
-                    short(t),
-                    short(h),
+                    Short(t),
+                    Short(h),
                     non_finite_message(&nf, self.n, 1)
                 ))
             })?;
@@ -734,10 +734,10 @@ impl FlightResponse {
                     "the forward-flight step from t = {} s over {} s did not meet \
                      solver.tolerance = {} with {n} sub-steps (estimated error {}): \
                      the loads change faster than the integrator resolves",
-                    short(t),
-                    short(h),
-                    short(self.setup.tolerance),
-                    short(err)
+                    Short(t),
+                    Short(h),
+                    Short(self.setup.tolerance),
+                    Short(err)
                 )));
             }
             n *= 2;

@@ -16,7 +16,7 @@ use super::response::{Integrals, MAX_AZIMUTH_STEP, MAX_SUBSTEPS, non_finite_mess
 use crate::model::work;
 use crate::model::{Input, Inputs};
 use crate::numeric::lawson::Lawson4;
-use crate::numeric::short;
+use crate::numeric::short::Short;
 use crate::response::ResponseError;
 use std::f64::consts::PI;
 
@@ -219,8 +219,8 @@ impl DynamicInflow {
                     &format!(
                         "the rotor step from t = {} s over {} s (a pass of {n} sub-steps, \
                          {nb} blades of {modes} modes at {stations} stations)",
-                        work::short(t),
-                        work::short(h)
+                        Short(t),
+                        Short(h)
                     ),
                     spent + cost,
                     "take shorter communication steps",
@@ -238,8 +238,8 @@ impl DynamicInflow {
                 Err(nf) => {
                     break Err(ResponseError(format!(
                         "the rotor step from t = {} s over {} s stopped: {}",
-                        short(t),
-                        short(h),
+                        Short(t),
+                        Short(h),
                         non_finite_message(&nf, blades[0].n_modes(), nb)
                     )));
                 }
@@ -251,10 +251,10 @@ impl DynamicInflow {
                 break Err(ResponseError(format!(
                     "the rotor step from t = {} s over {} s did not meet solver.tolerance = \
                      {} with {n} sub-steps (estimated error {})",
-                    short(t),
-                    short(h),
-                    short(tolerance),
-                    short(err)
+                    Short(t),
+                    Short(h),
+                    Short(tolerance),
+                    Short(err)
                 )));
             }
             n *= 2;

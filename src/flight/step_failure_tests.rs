@@ -44,7 +44,7 @@ fn the_message_names_the_quantity() {
     };
     let m = super::response::non_finite_message(&at(false, 5), 4, 1);
     assert!(
-        m.starts_with("the modal velocity q̇ of mode 3 is NaN at t = 3e-1 s"),
+        m.starts_with("the modal velocity q̇ of mode 3 is NaN at t = 0.3 s"),
         "{m}"
     );
     let m = super::response::non_finite_message(&at(true, 6), 4, 2);

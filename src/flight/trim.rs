@@ -36,6 +36,7 @@ use crate::model::work;
 use crate::model::{Input, Inputs};
 use crate::numeric::lawson::Lawson4;
 use crate::numeric::newton::{self, Failure, norm as max_abs};
+use crate::numeric::short::Short;
 use crate::response::ResponseError;
 use std::f64::consts::{PI, TAU};
 
@@ -158,7 +159,7 @@ impl<M: Fn(&FlightResponse, f64) -> Sample> Revolution<'_, M> {
                  would pass the cap of {:.1e} that keeps a call within 10 s (docs/model.md, \
                  \"Bounded work\"); fewer solver.modes or solver.elements, or a flight \
                  condition nearer hover",
-                work::short(self.thrust),
+                Short(self.thrust),
                 self.runs,
                 self.steps,
                 self.work,

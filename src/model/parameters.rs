@@ -6,6 +6,7 @@ use super::sources::{AIRFOIL_TABLE, BLADE_FILE, SourceFile};
 use super::{FlightParameters, ModelError, RootKind, check, variables};
 use crate::aero::{self, BladeElement};
 use crate::blade::{BladeFile, BladeTable, BmodesMain, Format, TipMass};
+use crate::numeric::short::Short;
 use crate::section::{SectionInputs, SectionProperties};
 use crate::structure::closed_form::{ClosedFormBeam, PaperFrequencies};
 use crate::structure::fem::{
@@ -471,7 +472,7 @@ impl Parameters {
                     o.text,
                     o.line,
                     o.column,
-                    crate::blade::short(self.omega)
+                    Short(self.omega)
                 )
             });
         ModelError(format!(
@@ -750,7 +751,7 @@ mod blade_context_tests {
             "blade.properties",
             "rotating_blade.bmi",
             "rot_rpm = 57.295780 (line 7, column 1)",
-            "rotor.omega = 6e0 rad/s",
+            "rotor.omega = 6 rad/s",
         ] {
             assert!(e.0.contains(w), "'{w}' not in: {e}");
         }

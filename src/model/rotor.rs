@@ -14,6 +14,7 @@ use crate::flight::multiblade;
 use crate::flight::response::MAX_AZIMUTH_STEP;
 use crate::flight::rotor::DynamicInflow;
 use crate::model::flight::InflowKind;
+use crate::numeric::short::Short;
 use crate::response::{BladeOutputs, ResponseError};
 use crate::structure::fem::{FeModel, Modes};
 
@@ -139,7 +140,7 @@ impl Model {
             &format!(
                 "the step of {} s: {first} sub-steps of 5 degrees of {nb} blades of \
                  {modes} modes at {stations} stations",
-                super::work::short(dt)
+                Short(dt)
             ),
             estimate,
             &advice,

@@ -38,7 +38,7 @@ impl fmt::Display for Short {
 }
 
 /// Displays an `f64` with every digit it needs to read back to the same double (Rust's
-/// shortest round-trip digits), positional between 10⁻⁴ and 10¹⁵ and in exponent notation
+/// shortest round-trip digits), positional between 10⁻⁴ and 10⁶ and in exponent notation
 /// outside (ours): for times and step sizes, where two values a message compares may differ
 /// in their last digit. `Exact(0.1 + 0.2)` is `0.30000000000000004`, `Exact(1e300)` is
 /// `1e300`.
@@ -48,7 +48,7 @@ pub struct Exact(pub f64);
 impl fmt::Display for Exact {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let x = self.0;
-        if !x.is_finite() || x == 0.0 || (1e-4..1e15).contains(&x.abs()) {
+        if !x.is_finite() || x == 0.0 || (1e-4..1e6).contains(&x.abs()) {
             write!(f, "{x}")
         } else {
             write!(f, "{x:e}")
@@ -101,7 +101,8 @@ mod tests {
     fn exact_reads_back_bit_for_bit_and_stays_short_at_extremes() {
         assert_eq!(Exact(0.1 + 0.2).to_string(), "0.30000000000000004");
         assert_eq!(Exact(1e-3).to_string(), "0.001");
-        assert_eq!(Exact(1e12).to_string(), "1000000000000");
+        assert_eq!(Exact(1e12).to_string(), "1e12");
+        assert_eq!(Exact(1.5e12 + 0.25).to_string(), "1.50000000000025e12");
         assert_eq!(Exact(1e300).to_string(), "1e300");
         assert_eq!(Exact(-2.5e-7).to_string(), "-2.5e-7");
         let mut x = 1.0e-300_f64;

@@ -39,7 +39,7 @@
 //! The quasi-static residual of the truncated modes is not damped (it carries no velocity).
 
 use super::GAUSS5;
-use crate::numeric::short;
+use crate::numeric::short::Short;
 use crate::structure::fem::FeModel;
 use nalgebra::{DMatrix, DVector, SVector};
 
@@ -252,8 +252,8 @@ impl AeroDamping {
                 return Err(format!(
                     "the error estimate {} of {n} sub-steps still exceeds solver.tolerance \
                      = {} (at most {MAX_SUBSTEPS} sub-steps)",
-                    short(est),
-                    short(tolerance)
+                    Short(est),
+                    Short(tolerance)
                 ));
             }
             // Aim 10 % below the tolerance, at least one more sub-step.

@@ -43,7 +43,8 @@ mod functionals;
 #[cfg(test)]
 mod step_size_tests;
 
-use crate::numeric::{modal_map, modal_step, short};
+use crate::numeric::short::Short;
+use crate::numeric::{modal_map, modal_step};
 use crate::structure::fem::{FeModel, Modes};
 use aero_damping::AeroDamping;
 pub(crate) use functionals::{Functionals, Sums};
@@ -644,6 +645,11 @@ impl Response {
         self.x.pairs()
     }
 
+    /// Whether every modal coordinate and velocity is finite.
+    pub fn state_is_finite(&self) -> bool {
+        self.x.is_finite()
+    }
+
     /// The modal state (qᵢ, q̇ᵢ) of kept mode `i`.
     pub fn pair(&self, i: usize) -> (f64, f64) {
         self.x.get(i)
@@ -936,9 +942,9 @@ impl Response {
                     "the damped hover step (aero.damping) from t = {} s over {} s at V∞ \
                      up to {} m/s: {e}; take shorter communication steps or a larger \
                      solver.tolerance",
-                    short(t),
-                    short(h),
-                    short(v_peak)
+                    Short(t),
+                    Short(h),
+                    Short(v_peak)
                 ))
             })?;
         let hs = if n == 1 { h } else { h / n as f64 };

@@ -253,8 +253,8 @@ fn a_step_past_the_most_sub_steps_is_refused() {
     println!("{e}");
     for part in [
         "aero.damping",
-        "over 1e0 s",
-        "3e2 m/s",
+        "over 1 s",
+        "300 m/s",
         "solver.tolerance = 1e-7",
     ] {
         assert!(e.contains(part), "{part:?} in {e}");

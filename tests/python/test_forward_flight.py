@@ -450,7 +450,7 @@ def test_the_advance_ratio_is_held_below_one_along_input_derivatives_and_speed_c
         der = (ctypes.c_double * 1)(30000.0)  # +30 m/s in 1 ms: mu = 1.05
         assert inst.lib.fmi2SetRealInputDerivatives(inst.c, vr, 1, order, der) == OK
         m = inst.log.mark()
-        _error(inst, m, inst.do_step(0.0, 1e-3), "advance ratio mu = 1.053")
+        _error(inst, m, inst.do_step(0.0, 1e-3), "advance ratio mu = 1.05266")
     with Instance(lib) as inst:
         inst.set_integer("aero.model", 3)
         inst.initialize()

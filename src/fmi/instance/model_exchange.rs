@@ -2,10 +2,9 @@
 //! states and their derivatives, event mode. The state machine and the common functions are
 //! in the parent module.
 
-use super::{CONTINUOUS, EVENT, Instance, Kind, MAX_TIME, State, Status};
+use super::{CONTINUOUS, EVENT, Instance, Kind, State, Status};
 use crate::model::Model;
 use crate::model::variables;
-use crate::numeric::short::Exact;
 
 impl Instance {
     fn me_model(&mut self, function: &str, mask: u32) -> Result<&mut Model, Status> {
@@ -29,14 +28,8 @@ impl Instance {
     /// fmi2SetTime.
     pub fn set_time(&mut self, t: f64) -> Status {
         const F: &str = "fmi2SetTime";
-        if !t.is_finite() {
-            return self.error(&format!("{F}: time = {t} is not finite"));
-        }
-        if t.abs() > MAX_TIME {
-            return self.error(&format!(
-                "{F}: time = {} must lie within ±{MAX_TIME:e} s",
-                Exact(t)
-            ));
+        if let Err(e) = crate::model::limits::check_time("time", t) {
+            return self.error(&format!("{F}: {e}"));
         }
         match self.me_model(F, EVENT | CONTINUOUS) {
             Ok(m) => {
