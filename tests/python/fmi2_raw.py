@@ -6,6 +6,7 @@ import ctypes
 import functools
 import math
 import multiprocessing
+import resource
 import os
 import traceback
 from ctypes import (CFUNCTYPE, POINTER, Structure, byref, c_char, c_char_p, c_double, c_int,
@@ -294,42 +295,57 @@ class Instance:
         assert s == OK and math.isfinite(w), (s, w)
 
 
-def isolated(test):
-    """Run `test` in a forked child, so that a crash (segfault, abort) inside the FMU fails
-    this test with the signal instead of killing the whole pytest run."""
+def guarded(seconds=120, address_space=None):
+    """Run the test in a forked child, so that a crash (segfault, abort) inside the FMU fails
+    this test with the signal instead of killing the whole pytest run; a child that gives
+    no answer within `seconds` is killed and fails the test as hung, and `address_space`
+    (bytes, None for no limit) caps its memory, so that unbounded reading fails too."""
 
-    @functools.wraps(test)
-    def wrapper(*args, **kwargs):
-        ctx = multiprocessing.get_context("fork")
-        parent, child = ctx.Pipe(duplex=False)
+    def wrap(test):
+        @functools.wraps(test)
+        def wrapper(*args, **kwargs):
+            ctx = multiprocessing.get_context("fork")
+            parent, child = ctx.Pipe(duplex=False)
 
-        def target():
+            def target():
+                try:
+                    if address_space is not None:
+                        resource.setrlimit(resource.RLIMIT_AS, (address_space, address_space))
+                    test(*args, **kwargs)
+                    child.send(None)
+                except BaseException:  # noqa: BLE001 - everything goes back to the parent
+                    child.send(traceback.format_exc())
+                finally:
+                    child.close()
+                    os._exit(0)
+
+            p = ctx.Process(target=target)
+            p.start()
+            child.close()
+            result = "no result: the child died"
+            got = False
             try:
-                test(*args, **kwargs)
-                child.send(None)
-            except BaseException:  # noqa: BLE001 - everything goes back to the parent
-                child.send(traceback.format_exc())
-            finally:
-                child.close()
-                os._exit(0)
+                got = parent.poll(seconds)
+                if got:
+                    result = parent.recv()
+            except EOFError:
+                got = False
+            p.join(10 if got else 0.1)
+            if p.exitcode is None:
+                p.kill()
+                p.join()
+                raise AssertionError(f"{test.__name__}: no answer within {seconds} s (hung)")
+            if p.exitcode != 0 or not got:
+                raise AssertionError(f"{test.__name__}: the process crashed (exit code "
+                                     f"{p.exitcode}, negative = signal)")
+            if result is not None:
+                raise AssertionError(result)
 
-        p = ctx.Process(target=target)
-        p.start()
-        child.close()
-        result = "no result: the child died"
-        try:
-            if parent.poll(120):
-                result = parent.recv()
-        except EOFError:
-            pass
-        p.join(10)
-        if p.exitcode is None:
-            p.kill()
-            raise AssertionError(f"{test.__name__}: child hung")
-        if p.exitcode != 0:
-            raise AssertionError(f"{test.__name__}: the process crashed (exit code "
-                                 f"{p.exitcode}, negative = signal)")
-        if result is not None:
-            raise AssertionError(result)
+        return wrapper
 
-    return wrapper
+    return wrap
+
+
+def isolated(test):
+    """[`guarded`] with its defaults: a crash or a hang fails the test, not the run."""
+    return guarded()(test)

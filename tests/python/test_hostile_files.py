@@ -15,19 +15,16 @@ Every case runs in a forked child with a time limit and a 4 GiB address-space li
 or exhausting the machine's memory.
 """
 import ctypes
-import functools
-import multiprocessing
 import os
-import resource
 import shutil
 import struct
-import traceback
 import urllib.parse
 from ctypes import byref, c_size_t, c_void_p
 
 import fmpy
 import pytest
 
+import fmi2_raw
 from fmi2_raw import CS, ERROR, OK, Instance, Library
 from test_hostile import _serialized, expect_error, fnv1a
 
@@ -37,50 +34,9 @@ AIRFOIL = "airfoil.csv"
 
 
 def guarded(seconds=30, address_space=4 << 30):
-    """Run the test in a forked child limited to `seconds` of wall time and `address_space`
-    bytes of memory: a hang or a crash fails the test with what happened."""
-
-    def wrap(test):
-        @functools.wraps(test)
-        def wrapper(*args, **kwargs):
-            ctx = multiprocessing.get_context("fork")
-            parent, child = ctx.Pipe(duplex=False)
-
-            def target():
-                try:
-                    resource.setrlimit(resource.RLIMIT_AS, (address_space, address_space))
-                    test(*args, **kwargs)
-                    child.send(None)
-                except BaseException:  # noqa: BLE001 - everything goes back to the parent
-                    child.send(traceback.format_exc())
-                finally:
-                    child.close()
-                    os._exit(0)
-
-            p = ctx.Process(target=target)
-            p.start()
-            child.close()
-            result = None
-            got = parent.poll(seconds)
-            if got:
-                try:
-                    result = parent.recv()
-                except EOFError:
-                    got = False
-            p.join(5)
-            if p.exitcode is None:
-                p.kill()
-                p.join()
-                raise AssertionError(f"{test.__name__}: no answer within {seconds} s (hung)")
-            if not got:
-                raise AssertionError(f"{test.__name__}: the process died (exit code "
-                                     f"{p.exitcode}, negative = signal)")
-            if result is not None:
-                raise AssertionError(result)
-
-        return wrapper
-
-    return wrap
+    """fmi2_raw.guarded with a 30 s limit and a 4 GiB memory cap: a file read that blocks or
+    grows without bound fails the test with what happened."""
+    return fmi2_raw.guarded(seconds, address_space)
 
 
 @pytest.fixture(scope="module")
@@ -292,7 +248,7 @@ def test_without_a_resource_location_relative_names_are_read_from_the_working_di
 @pytest.mark.parametrize("line, old, new, fragments", [
     (13, "1 ", "2 ", ("hub_conn = 2", "free-free", "only hub_conn = 1")),
     (11, "0.  ", "90. ", ("precone = 90", "(-90, 90) deg")),
-    (7, "57.295780", "1e7", ("rot_rpm = 10000000", "m/s")),
+    (7, "57.295780", "1e7", ("rot_rpm = 1e7", "m/s")),
     (12, "0.  ", "30. ", ("bl_thp = 30.", "0.35 rad")),
 ])
 def test_a_bmi_value_is_refused_at_its_line_and_the_instance_recovers(lib, tmp_path, line, old,

@@ -88,7 +88,7 @@ def _overflowing_loads(lib):
         assert "estimated error" not in text, text
         assert "the modal " in text and "mode 1" in text, text
         assert " is " in text and " at t = " in text, text
-        assert "e-" in text and len(max(text.split(), key=len)) < 40, text  # short numbers
+        assert "-inf" in text and len(max(text.split(), key=len)) < 40, text  # short numbers
         inst.usable()
 
 

@@ -2,21 +2,9 @@
 //! (fmi2SetString from a Rust caller) and is an error, never an empty string, where it would
 //! go out (fmi2GetString).
 
+use super::tests::{instance, vr};
 use super::*;
 use std::sync::{Arc, Mutex};
-
-fn instance() -> (Instance, Arc<Mutex<Vec<String>>>) {
-    let log = Arc::new(Mutex::new(Vec::new()));
-    let sink = log.clone();
-    let logger: Logger = Box::new(move |s, c, m| {
-        sink.lock().unwrap().push(format!("{s:?} {c} {m}"));
-    });
-    (Instance::new(Kind::CoSimulation, logger, false), log)
-}
-
-fn vr(name: &str) -> u32 {
-    variables::by_name(name).unwrap().vr
-}
 
 fn last(log: &Arc<Mutex<Vec<String>>>) -> String {
     log.lock().unwrap().last().cloned().unwrap_or_default()

@@ -1,7 +1,9 @@
 use super::*;
 use std::sync::{Arc, Mutex};
 
-fn instance() -> (Instance, Arc<Mutex<Vec<String>>>) {
+/// A Co-Simulation instance whose logger keeps every message (also for the sibling test
+/// modules).
+pub(super) fn instance() -> (Instance, Arc<Mutex<Vec<String>>>) {
     let log = Arc::new(Mutex::new(Vec::new()));
     let sink = log.clone();
     let logger: Logger = Box::new(move |s, c, m| {
@@ -10,7 +12,7 @@ fn instance() -> (Instance, Arc<Mutex<Vec<String>>>) {
     (Instance::new(Kind::CoSimulation, logger, false), log)
 }
 
-fn vr(name: &str) -> u32 {
+pub(super) fn vr(name: &str) -> u32 {
     variables::by_name(name).unwrap().vr
 }
 
