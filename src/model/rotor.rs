@@ -90,6 +90,10 @@ impl Model {
             self.apply_inputs();
             return Ok(spent);
         }
+        // One blade (the paper's case): nothing to put back, and no copy of the state.
+        if let [blade] = &mut self.blades[..] {
+            return blade.step_within(t, dt, budget);
+        }
         // On error nothing has moved: the blades stepped so far are put back. The blades
         // share one work budget ([`super::work`]).
         let saved: Vec<_> = self.blades.iter().map(Dynamics::state).collect();
