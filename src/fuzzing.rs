@@ -125,7 +125,7 @@ pub fn fmi_sequence(data: &[u8]) {
                 {
                     assert!(out[0].is_finite(), "{} = {}", var.name, out[0]);
                 }
-                // Never a stale cached output (issue 14): every output served equals an
+                // Never a stale cached output: every output served equals an
                 // evaluation now, without the cache, bit for bit.
                 for v in table.iter().filter(|v| v.causality == Causality::Output) {
                     let Access::Output(get) = v.access else {

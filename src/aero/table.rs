@@ -1,4 +1,4 @@
-//! Airfoil coefficient tables (issue 12): the section lift, drag and quarter-chord pitching
+//! Airfoil coefficient tables: the section lift, drag and quarter-chord pitching
 //! moment coefficients cl, cd, cm against angle of attack α and Mach number M, read from a C81
 //! file or from our CSV, with stall wherever the table has it. Pure physics: no FMI, no C.
 //!

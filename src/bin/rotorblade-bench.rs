@@ -12,7 +12,7 @@
 //! modes; and the phases of initialization at the default mesh (section, assembly, modes),
 //! to show where the initialization time goes.
 //!
-//! Real blades (issue 11): the same `Model::new` and step + outputs with `blade.properties`
+//! Real blades: the same `Model::new` and step + outputs with `blade.properties`
 //! set (`--blade`, by default the BModes certification blade 1, its `.bmi` main file with
 //! the 21-station section file: the coupled flap–lag–torsion FE of `structure/coupled.rs`),
 //! at 40 elements, exact property sampling, 10 kept modes; each timed call includes reading
@@ -147,7 +147,7 @@ fn real_params(blade: &std::path::Path, elements: i32, modes: i32) -> Parameters
 }
 
 /// `Model::new` and step + outputs of the real blade, beside the paper blade's (the ratios
-/// `make bench` prints: issue 11's acceptance).
+/// `make bench` prints).
 fn bench_real(h: &mut Harness, blade: &std::path::Path, dt: f64) {
     let (elements, modes) = (40, 10);
     let p = real_params(blade, elements, modes);
@@ -217,7 +217,7 @@ fn bench_phases(h: &mut Harness, dt: f64) {
     });
     // First, with no other model alive (nothing shared):
     // What a host pays that reads every reported frequency: the lazy solve of the
-    // reported modes on top of Model::new (issue 14).
+    // reported modes on top of Model::new.
     h.run(
         "init_phase",
         "Model::new + every reported mode read".into(),
@@ -227,8 +227,8 @@ fn bench_phases(h: &mut Harness, dt: f64) {
             black_box(m.reported_modes().map(|r| r.len()));
         },
     );
-    // A second instance of the same blade while the first is alive: the modes are shared
-    // (issue 14), the eigenproblem not solved again.
+    // A second instance of the same blade while the first is alive: the modes are shared,
+    // the eigenproblem not solved again.
     let alive = model(e, n);
     h.run(
         "init_phase",

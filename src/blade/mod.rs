@@ -1,4 +1,4 @@
-//! Blade property files in (issue 11, part 2): BModes main (`.bmi`) and section (`.dat`)
+//! Blade property files: BModes main (`.bmi`) and section (`.dat`)
 //! files, OpenFAST ElastoDyn blade files (current and older format), a CSV of ours and a CSV
 //! of composite sections by station (analysed by `crate::section`, [`sections`]), read
 //! into one validated [`BladeTable`] of [`BeamSection`]s. Pure data and parsers: no finite

@@ -1,4 +1,4 @@
-//! Our CSV of cross-sections by station (issue 11 item 3; users' documentation in
+//! Our CSV of cross-sections by station (users' documentation in
 //! `docs/blade-files.md`): the composite section's chord, airfoil, shell thickness and layup
 //! may vary along the span, and each station is analysed as the uniform blade's section is
 //! ([`SectionInputs::analyse`], with the airfoil source), the rest of the section inputs —

@@ -469,7 +469,7 @@ impl BladeTable {
     }
 
     /// The section at the midpoint (a + b)/2 of an element from `a` to `b`: BModes gives each
-    /// element the properties at its midpoint (issue 11, `solver.property_sampling = midpoint`).
+    /// element the properties at its midpoint (`solver.property_sampling = midpoint`).
     pub fn sample_midpoint(&self, a: f64, b: f64) -> BeamSection {
         self.sample(0.5 * (a + b))
     }

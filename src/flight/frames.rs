@@ -56,7 +56,7 @@ impl Triad {
 /// ψ wrapped to [0, 2π) (`rem_euclid` alone can return 2π for a tiny negative ψ).
 ///
 /// The remainder of ψ by 2π is exact (IEEE fmod), and so is the reduction used for
-/// 0 ≤ ψ < 2²⁶·2π (ours, issue 14: the software `fmod` cost as much as the rest of the frame
+/// 0 ≤ ψ < 2²⁶·2π (ours: the software `fmod` cost as much as the rest of the frame
 /// loads): with 2π = T_hi + T_lo split Cody–Waite style (T_hi the 27 leading bits, T_lo the
 /// remaining 26, so T_hi + T_lo is 2π's double exactly), n·T_hi and n·T_lo are exact for
 /// n < 2²⁶, ψ − n·T_hi is exact by Sterbenz's lemma, and the last subtraction is exact because

@@ -1,4 +1,4 @@
-//! Forward flight at the blade (issue 12): the hub and rotating frames, quasi-steady strip
+//! Forward flight at the blade: the hub and rotating frames, quasi-steady strip
 //! loads with reverse flow, tip loss and airfoil tables, the inflow, and the modal response
 //! driven by them and by the hub's motion. Knows nothing of FMI or C.
 //!

@@ -1,4 +1,4 @@
-//! Rotor trim (issue 13 §4): the collective and cyclic pitch (θ₀, θ_1c, θ_1s) that give a
+//! Rotor trim: the collective and cyclic pitch (θ₀, θ_1c, θ_1s) that give a
 //! target thrust and zero mean hub roll and pitch moments at a flight condition, with the
 //! blades on their periodic orbit.
 //!

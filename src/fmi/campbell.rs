@@ -1,4 +1,4 @@
-//! The Campbell diagram of a real blade, drawn as SVG from the model itself (issue 11): the
+//! The Campbell diagram of a real blade, drawn as SVG from the model itself: the
 //! natural frequencies of a blade file swept over the rotor speed through the one
 //! `Parameters → (FeModel, Modes)` path ([`Parameters::with_blade_file`],
 //! [`Parameters::coupled_blade`], [`FeModel::assemble_coupled`], [`Modes::solve`]), each point

@@ -535,7 +535,7 @@ fn render(guid: &str) -> String {
     format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
 }
 
-/// The GUID of this build's model description, computed at build time (build.rs, issue 14):
+/// The GUID of this build's model description, computed at build time (build.rs):
 /// a hash of the sources the description is generated from, so it changes whenever the
 /// description can, and no fmi2Instantiate renders the description to hash it.
 pub fn guid() -> &'static str {

@@ -1060,8 +1060,8 @@ unsafe extern "C" fn fmi2GetRealOutputDerivatives(
 
 /// Run when the library is unloaded (dlclose) or the process exits: give back the variable
 /// table, the one heap block a Rust static holds (statics are never dropped), so that a host
-/// loading and unloading the FMU a thousand times does not keep a thousand tables (issue 16,
-/// finding 5). No code of the library runs after it.
+/// loading and unloading the FMU a thousand times does not keep a thousand tables.
+/// No code of the library runs after it.
 extern "C" fn release_at_unload() {
     if let Some(table) = crate::model::variables::table_allocation() {
         // SAFETY: the table was leaked from a Box in `variables()` and is freed exactly once

@@ -616,7 +616,7 @@ impl Instance {
         })
     }
 
-    /// fmi2GetReal (inlined into the exported function: the per-variable reads of issue 14
+    /// fmi2GetReal (inlined into the exported function: the per-variable reads
     /// pay no second call).
     #[inline(always)]
     pub fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> Status {

@@ -1,4 +1,4 @@
-//! The forward-flight parameters (issue 12) and which response a model uses.
+//! The forward-flight parameters and which response a model uses.
 //!
 //! `aero.model = auto` (the default) keeps the paper's exact hover stepping whenever nothing
 //! of forward flight is asked for — every forward-flight parameter at its default and every

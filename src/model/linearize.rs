@@ -1,4 +1,4 @@
-//! The rotor linearized in multiblade coordinates (issue 13 §5): ẋ = A x + B u, y = C x + D u
+//! The rotor linearized in multiblade coordinates: ẋ = A x + B u, y = C x + D u
 //! about the current (typically trimmed) state, with the blades' modal states in the fixed
 //! frame by the complete Coleman transform ([`multiblade::Basis`]) — the MBC3 procedure of
 //! Bir (AIAA 2008-1300, eqs. 14–22) for a second-order system.

@@ -442,8 +442,7 @@ impl Model {
             )));
         }
         // Only the kept modes (validated: 1 ≤ solver.modes ≤ the degrees of freedom); the
-        // rest of the reported ones are solved when first read ([`Model::reported_modes`],
-        // issue 14).
+        // rest of the reported ones are solved when first read ([`Model::reported_modes`]).
         let fe = Arc::new(fe);
         let modes = shared::modes(&fe, params.modes as usize).map_err(|e| traced(e.into()))?;
         let derived = Derived {

@@ -94,7 +94,7 @@ pub struct Parameters {
     /// ([`Parameters::with_blade_file`]; carried by the FMU state), so they are not applied
     /// again.
     pub blade_applied: bool,
-    /// The forward-flight parameters (issue 12).
+    /// The forward-flight parameters.
     pub flight: FlightParameters,
 }
 

@@ -1,4 +1,4 @@
-//! The model as a rotor (issue 13): `rotor.blades` = N identical blades at
+//! The model as a rotor: `rotor.blades` = N identical blades at
 //! ψₖ = ψ + 2π(k−1)/N on one finite-element model and one set of modes, each with its own
 //! modal state; their loads summed at the hub; Pitt–Peters inflow coupling them
 //! ([`crate::flight::rotor`]); the shaft's thrust, torque and power and the multiblade

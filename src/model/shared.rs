@@ -1,4 +1,4 @@
-//! The modes shared across the models of one process (issue 14): models whose eigenproblems
+//! The modes shared across the models of one process: models whose eigenproblems
 //! are identical (a parameter study, several units of the same blade) solve it once. Ours.
 //!
 //! Each solve is a [`SharedModes`]: the modes and the finite-element model they are of. The

@@ -1,4 +1,4 @@
-//! The rotor's trim (`trim.mode = thrust_and_moments`, issue 13 §4): the controls solved by
+//! The rotor's trim (`trim.mode = thrust_and_moments`): the controls solved by
 //! [`crate::flight::trim`] at initialization (and again at a rotor-speed change) for
 //! `trim.thrust_target` and zero mean hub roll and pitch moments at the inputs' flight
 //! condition, reported as `trim.collective`, `trim.cyclic_cos`, `trim.cyclic_sin` and added

@@ -517,7 +517,7 @@ fn states(t: &mut Table) {
     }
 }
 
-/// The real-blade variables (issue 11), after every earlier one so that no value reference
+/// The real-blade variables, after every earlier one so that no value reference
 /// moves.
 fn blade_variables(t: &mut Table) {
     use Causality as C;

@@ -2,7 +2,7 @@
 //! Zⱼ of the load's harmonics and Qᵢ, Vᵢ of each mode — the outputs of the paper response
 //! (`Response::own_outputs_into`, the folded output map of the functionals of Eqs. 50–55).
 //!
-//! Ours (issue 14): the loop over the modes keeps one accumulator per output and adds the
+//! Ours: the loop over the modes keeps one accumulator per output and adds the
 //! modes in order, each as (Qᵢ qᵢ + Vᵢ q̇ᵢ), so every output is summed exactly as a scalar
 //! loop over the modes sums it. The outputs of one mode are one vector operation per term
 //! (8 outputs: two AVX2 vectors; the 4 lag outputs: one). Compiled for the baseline x86-64

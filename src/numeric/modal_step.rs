@@ -6,7 +6,7 @@
 //! x_r ← P_r q + P_{2+r} q̇ + P_{4+r} + P_{6+r} z₁ + P_{8+r} z₂ + P_{10+r} z₃ + P_{12+r} z₄,
 //! evaluated left to right.
 //!
-//! Ours (issue 14): the 14 coefficients are stored as structure of arrays
+//! Ours: the 14 coefficients are stored as structure of arrays
 //! ([`Coefficients`]: one array per coefficient over the modes) and the state likewise
 //! ([`State`]: q and q̇ as two arrays, padded to whole vectors), so that the loop over the
 //! modes is one vector multiply and add per term for [`LANES`] modes at a time. The kernel is

@@ -1194,8 +1194,7 @@ impl Response {
     /// The response's own order-0 outputs at time `t` into `o`: the tip and root values, the
     /// lift and their lag parts (the fields of the C API's `rb_outputs` less the pitch). On
     /// the output map's path the other fields of `o` are left as they are; with aerodynamic
-    /// damping or moving inputs (the general path) they are written too, as zero. Ours
-    /// (issue 14): a host that reads only these is not charged for the probe, frame and rotor
+    /// damping or moving inputs (the general path) they are written too, as zero. Ours: a host that reads only these is not charged for the probe, frame and rotor
     /// outputs the model completes them with. The same values, bit for bit, as
     /// [`Response::output_derivatives_into`] at order 0.
     pub fn own_outputs_into(&self, t: f64, o: &mut Outputs) {

@@ -1,4 +1,4 @@
-//! Our CSV (ours, issue 12): a header row naming the columns `alpha_deg, cl, cd, cm` and,
+//! Our CSV (ours): a header row naming the columns `alpha_deg, cl, cd, cm` and,
 //! optionally, `mach`, in any order, comma-separated; one row per (α, M); lines whose first
 //! non-blank character is `#` are comments, blank lines are skipped.
 //!

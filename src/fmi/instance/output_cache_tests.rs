@@ -1,4 +1,4 @@
-//! The output cache of [`Instance`] (issue 14): after every kind of change a get serves the
+//! The output cache of [`Instance`]: after every kind of change a get serves the
 //! fresh value. Each test reads the outputs (filling the cache), makes one change that moves
 //! them, and compares what fmi2GetReal serves — in one call and as one call per variable —
 //! bit for bit with an evaluation that bypasses the cache ([`Model::outputs`] on the

@@ -1,4 +1,4 @@
-//! The forward-flight rows of the variable table (issue 12), appended after the real-blade
+//! The forward-flight rows of the variable table, appended after the real-blade
 //! ones so that every earlier value reference stays.
 
 use super::{Access, Causality as C, EnumType, Table, Variability as V};

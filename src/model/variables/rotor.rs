@@ -1,4 +1,4 @@
-//! The rotor's rows of the variable table (issue 13): the shaft's loads, the multiblade
+//! The rotor's rows of the variable table: the shaft's loads, the multiblade
 //! coordinates, every blade's outputs `blade[k].*`, and the Model Exchange states of blades
 //! 2…N and of the inflow — appended after every earlier row so that no value reference moves.
 

@@ -1,4 +1,4 @@
-//! The trim's rows of the variable table (issue 13 §4), appended after the rotor's so that no
+//! The trim's rows of the variable table, appended after the rotor's so that no
 //! value reference moves: `trim.mode`, `trim.thrust_target` and the trimmed controls.
 
 use super::flight::enum_setter;
