@@ -12,8 +12,9 @@
 //! with V_x the hub's in-plane airspeed and V_c its climb speed along the shaft. The thrust is
 //! the paper's: the gross weight W_g of Eq. 24, so that in hover v_i = √(W_g/(2ρA_d)), the
 //! paper's u_p (ours: the single-blade unit does not know the rotor's thrust; the whole
-//! rotor's Pitt–Peters inflow, `rotor.inflow = pitt_peters`, closes the loop). Solved to the last bit, deterministically: by Newton from
-//! v_h in level flight and climb (monotone there), by bisection in descent.
+//! rotor's Pitt–Peters inflow, `rotor.inflow = pitt_peters`, closes the loop). Solved to the
+//! last bit, deterministically: by Newton from v_h in level flight and climb (monotone
+//! there), by bisection in descent.
 //!
 //! **External** (`rotor.inflow = external`): λ(r, ψ) = ν0 + (r/R)(νs sin ψ + νc cos ψ), the
 //! first-harmonic inflow of Pitt and Peters, v_i = λ Ω R.
