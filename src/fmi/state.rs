@@ -27,14 +27,14 @@
 //! hash as it did when the state was saved, or the restore is refused naming the parameter
 //! and the file ([`crate::model::SourceFile`]). A buffer with a valid checksum can still be
 //! crafted, so every field is checked: a time within the FMI layer's
-//! [`super::instance::MAX_TIME`]; every input within its declared range, every rate and
+//! [`crate::model::limits::MAX_TIME`]; every input within its declared range, every rate and
 //! Real parameter finite, every string free of NUL (a C host could not read it back); the
 //! trimmed controls within the trim's own bounds; the modal coordinates, velocities and
 //! inflow finite and below the physical bounds of [`crate::model::Model::check_dynamic_state`].
 //! A truncated, corrupted, foreign or impossible buffer is an error that names what is
 //! wrong, with the value in `{:e}` form.
 
-use super::instance::{MAX_TIME, State};
+use super::instance::State;
 use crate::model::variables::{Access, Causality, variables};
 use crate::model::{DynamicState, Input, Inputs, Model, Parameters, SourceFile};
 use crate::numeric::fnv::fnv1a;
@@ -383,15 +383,9 @@ impl Snapshot {
     }
 }
 
-/// A time of the state: finite and within the FMI layer's ±[`MAX_TIME`].
+/// A time of the state: the model's clock limit ([`crate::model::limits::check_time`]).
 fn check_time(what: &str, t: f64) -> Result<(), String> {
-    if t.is_finite() && t.abs() <= MAX_TIME {
-        Ok(())
-    } else {
-        Err(format!(
-            "FMU state: {what} = {t:e}: must lie within ±{MAX_TIME:e} s"
-        ))
-    }
+    crate::model::limits::check_time(what, t).map_err(|e| format!("FMU state: {e}"))
 }
 
 /// Every input within its declared range ([`crate::model::input::InputInfo`]) and every rate
