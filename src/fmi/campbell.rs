@@ -270,10 +270,53 @@ pub fn nrel5mw_svg() -> Result<String, ModelError> {
 mod tests {
     use super::*;
 
+    /// The Southwell coefficient of the first flap mode, K = (ω² − ω₀²)/Ω², between the bounds
+    /// the eigenproblem itself sets: every rotation term of the stiffness is Ω² times one
+    /// matrix, K(Ω) = K₀ + Ω² K₁ (M does not change), so the lowest eigenvalue
+    /// λ(s) = min_φ φᵀ(K₀ + s K₁)φ / φᵀMφ, s = Ω², is a minimum of linear functions of s and
+    /// so concave, with λ′(s) = φ(s)ᵀK₁φ(s) for the mass-normalised mode (Hellmann–Feynman;
+    /// the first-order Rayleigh estimate of the Southwell coefficient, Bramwell, *Helicopter
+    /// Dynamics*, §8). The secant of a concave function lies between its end slopes:
+    /// φ(Ω)ᵀK₁φ(Ω) ≤ K ≤ φ(0)ᵀK₁φ(0). The first flap mode is the blade's lowest.
+    /// Tolerance: the eigenvalues' relative precision, 1e-10.
+    fn southwell_bounds(rpm: f64) -> (f64, f64, f64) {
+        let (p, file) = nrel5mw_parameters().with_blade_file().unwrap();
+        let file = file.unwrap();
+        let omega = rpm * std::f64::consts::PI / 30.0;
+        let solve = |om: f64| {
+            let fe = FeModel::assemble_coupled(&p.coupled_blade(&file, om, p.pitch_base)).unwrap();
+            let modes = Modes::solve(&fe, 4).unwrap();
+            (fe, modes)
+        };
+        let ((fe0, m0), (fe1, m1)) = (solve(0.0), solve(omega));
+        assert_eq!(m0.kinds[0], ModeKind::Bending);
+        assert_eq!(m1.kinds[0], ModeKind::Bending);
+        let k1 = (&fe1.stiffness - &fe0.stiffness) / (omega * omega);
+        let slope = |m: &Modes| {
+            let phi = m.shapes.column(0);
+            phi.dot(&(&k1 * phi))
+        };
+        let secant = (m1.eigenvalues[0] - m0.eigenvalues[0]) / (omega * omega);
+        (slope(&m1), secant, slope(&m0))
+    }
+
+    #[test]
+    fn nrel5mw_flap_southwell_coefficient_lies_between_the_rayleigh_bounds() {
+        for rpm in [12.1, 20.0] {
+            let (lo, k, hi) = southwell_bounds(rpm);
+            println!("{rpm} rpm: {lo:.6} <= K {k:.6} <= {hi:.6}");
+            assert!(
+                lo <= k * (1.0 + 1e-10) && k <= hi * (1.0 + 1e-10),
+                "{lo} {k} {hi}"
+            );
+        }
+    }
+
     /// The sweep tells flap and lag apart, and centrifugal stiffening raises the first flap
     /// mode more than the first lag mode (the in-plane Ω² softening offsets part of it in lag):
-    /// the flap mode of a rotating beam obeys ω² ≈ ω₀² + K Ω² with K ≈ 1.2 or more, lag
-    /// ω² ≈ ω₀² + (K − 1) Ω² (Southwell; Bramwell, *Helicopter Dynamics*, §8).
+    /// the flap mode of a rotating beam obeys ω² ≈ ω₀² + K Ω², its K the sweep's own within
+    /// the Rayleigh bounds above; lag ω² ≈ ω₀² + (K_T − 1) Ω², the in-plane softening taking
+    /// 1 off its tension's coefficient K_T (Southwell; Bramwell, *Helicopter Dynamics*, §8).
     #[test]
     fn nrel5mw_sweep_has_flap_and_lag_and_stiffens_flap_more() {
         let pts = sweep(&nrel5mw_parameters(), 20.0, 3, 8).unwrap();
@@ -286,7 +329,11 @@ mod tests {
             / omega.powi(2);
         let kl =
             (first(b, ModeKind::Lag).powi(2) - first(a, ModeKind::Lag).powi(2)) / omega.powi(2);
-        assert!(kf > 1.0 && kf < 3.0, "flap Southwell coefficient {kf}");
+        let (lo, _, hi) = southwell_bounds(20.0);
+        assert!(
+            kf >= lo * (1.0 - 1e-9) && kf <= hi * (1.0 + 1e-9),
+            "flap Southwell coefficient {kf} outside [{lo}, {hi}]"
+        );
         assert!(kl < kf - 0.5, "flap {kf} vs lag {kl}");
         // The first torsion mode of the BeamDyn properties lies below 7 Hz, on the diagram.
         let torsion = first(a, ModeKind::Torsion);

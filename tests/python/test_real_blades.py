@@ -1,12 +1,19 @@
-"""Real blades through the FMU (issue 11): blade.properties files from the FMU's resources/,
-BModes' midpoint convention against BModes' own published results, the converged answer beside
-them, the ElastoDyn blade file, and malformed files named by file, line and column."""
+"""Real blades through the FMU: blade.properties files from the FMU's resources/, BModes'
+midpoint convention against BModes' own published results and against a second method written
+for the tests (coupled_beam.py), the converged answer beside them, the ElastoDyn blade file,
+and malformed files named by file, line and column."""
 import math
+import pathlib
+import sys
 
 import fmpy
+import numpy as np
 import pytest
 
+import coupled_beam
 from fmi2_raw import ERROR, OK, Instance, Library, isolated
+
+DATA = pathlib.Path(__file__).resolve().parents[1] / "data"
 
 CERT = {
     "Test01": "blades/certtest01_nonunif_blade/Test01_nonunif_blade.bmi",
@@ -33,32 +40,83 @@ def run(fmu_path, names, **start):
     return {n: float(r[n][-1]) for n in names}
 
 
+def printed_half_unit(value):
+    """Half a unit in the fifth significant digit, the precision BModes prints."""
+    return 0.5 * 10.0 ** (math.floor(math.log10(value)) - 4)
+
+
+@pytest.mark.parametrize("case", sorted(CERT))
+def test_second_method_reproduces_bmodes_on_its_mesh(case):
+    """coupled_beam (its own reader, BModes' element, midpoint properties on the .bmi's el_loc,
+    the axial field kept, Test02's tip offset as v3.00 reads it) against BModes' printed first
+    10 frequencies: each within half a unit of the fifth printed digit, i.e. it rounds to
+    what BModes printed. So coupled_beam poses BModes' discrete problem, and the same code with
+    the properties linear between stations is the converged answer of BModes' functional."""
+    got = coupled_beam.frequencies(coupled_beam.read_bmi(DATA / CERT[case]), sampling="midpoint")
+    for i, f in enumerate(BMODES[case][0]):
+        assert abs(got[i] - f) <= printed_half_unit(f), (case, i + 1, got[i], f)
+
+
 @pytest.mark.parametrize("case", sorted(CERT))
 def test_bmodes_certification_blade_reproduces_bmodes(fmu_path, case):
     """With BModes' midpoint convention on its own mesh (the .bmi's el_loc), the first 10
-    frequencies agree with BModes' printed results to 0.1 % (the issue's criterion; measured
-    <= 0.05 %), each clear mode of the right type."""
+    frequencies agree with BModes' printed results to 0.1 % (the acceptance criterion; they
+    differ by the axial field, which the model condenses and BModes keeps: measured
+    <= 0.021 %), each clear mode of the right type; and with coupled_beam on the same mesh
+    with the axial field condensed as the model does (EI_e - EA e_T^2): both pose BModes'
+    discrete problem to its printed precision, so they agree within twice half a unit of the
+    fifth printed digit (measured <= 3.7e-6 relative)."""
     got = run(fmu_path, FREQ + KIND, **{"blade.properties": CERT[case],
                                          "solver.property_sampling": 2})
+    ref = coupled_beam.frequencies(coupled_beam.read_bmi(DATA / CERT[case]), sampling="midpoint",
+                                   axial=False)
     freqs, kinds = BMODES[case]
     for i, (f, k) in enumerate(zip(freqs, kinds)):
         assert got[FREQ[i]] == pytest.approx(f, rel=1e-3), (case, i + 1)
+        assert abs(got[FREQ[i]] - ref[i]) <= 2 * printed_half_unit(f), (case, i + 1, ref[i])
         if k is not None:
             assert got[KIND[i]] == k, (case, i + 1)
 
 
+def exact_boundaries(stations, n):
+    """The model's mesh under `exact` sampling, as docs/model.md section 6 states it: n equal
+    elements with a node added at every station, uniform nodes closer than a third of an
+    element to a station giving way to it."""
+    uniform = [i / n for i in range(n + 1)]
+    keep = [x for x in uniform if all(abs(s - x) >= 1 / (3 * n) for s in stations)]
+    return np.unique(np.concatenate([keep, stations]))
+
+
 def test_converged_answer_is_reported_beside_bmodes(fmu_path):
-    """`exact` sampling (the default; a node at every station) on a fine mesh converges:
-    200 and 350 elements agree to 5e-5 (the steep root interval, 1448 -> 180 kg/m in 0.7 m,
-    converges slowest), and the answer lies above BModes' midpoint one by the root stations
-    that BModes' first element (midpoint at span 0.04) never sees: the second method of
-    tests/common gives +1.57 % on the first flap mode (docs/structure-formulation.md)."""
-    names = FREQ[:3]
-    a = run(fmu_path, names, **{"blade.properties": CERT["Test01"], "solver.elements": 350})
-    b = run(fmu_path, names, **{"blade.properties": CERT["Test01"], "solver.elements": 200})
-    for n in names:
-        assert a[n] == pytest.approx(b[n], rel=5e-5)
-    assert b[FREQ[0]] / BMODES["Test01"][0][0] - 1 == pytest.approx(0.0157, abs=2e-3)
+    """`exact` sampling (the default; a node at every station, properties linear between
+    them), Test01, first 10 frequencies:
+    * on the model's 200-element mesh, coupled_beam with the axial field condensed solves the
+      same discrete problem (measured 8e-9; asserted 1e-7, the two codes' quadratures of the
+      twisted section differing);
+    * the converged answer: coupled_beam with every station interval cut into 16 elements,
+      whose own error is below its change from 8 (monotone: conforming elements, nested
+      meshes; the change falls about tenfold per halving). The model's 200 elements lie
+      above it (an upper bound) by at most 5e-5, the convergence the answer is reported with
+      (docs/validation.md: its five printed digits); so do 350.
+    It lies above BModes' published midpoint answer (+1.57 % on the first flap mode, up to
+    +5.5 %): BModes' first element, midpoint at span 0.04, never sees the heavy, stiff root
+    stations (1448 -> 180 kg/m in 0.7 m)."""
+    bmi = coupled_beam.read_bmi(DATA / CERT["Test01"])
+    stations = bmi["table"]["sec_loc"]
+    a = run(fmu_path, FREQ, **{"blade.properties": CERT["Test01"], "solver.elements": 200})
+    b = run(fmu_path, FREQ, **{"blade.properties": CERT["Test01"], "solver.elements": 350})
+    fmu200, fmu350 = np.array([a[n] for n in FREQ]), np.array([b[n] for n in FREQ])
+    same_mesh = coupled_beam.frequencies(bmi, exact_boundaries(stations, 200), axial=False)
+    np.testing.assert_array_less(np.abs(fmu200 / same_mesh - 1), 1e-7)
+    coarse = coupled_beam.frequencies(bmi, coupled_beam.refined(bmi, 8), axial=False)
+    limit = coupled_beam.frequencies(bmi, coupled_beam.refined(bmi, 16), axial=False)
+    own = coarse / limit - 1
+    assert np.all(own >= 0) and np.all(own < 5e-5), own
+    np.testing.assert_array_less(-own, fmu200 / limit - 1)
+    np.testing.assert_array_less(fmu200 / limit - 1, 5e-5)
+    np.testing.assert_array_less(fmu350 / limit - 1, 5e-5)
+    np.testing.assert_array_less(-own, fmu350 / limit - 1)
+    print("converged, against BModes (%):", np.round(100 * (limit / BMODES["Test01"][0] - 1), 3))
 
 
 def test_bmi_values_apply_unless_set(fmu_path):
