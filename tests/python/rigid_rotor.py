@@ -708,6 +708,39 @@ def hinge_root_force(beta, dbeta, ddbeta, aero_force, omega, radius, mass_per_le
     return f_r, f_t, f_u
 
 
+def lag_hinge_root_force(zeta, dzeta, ddzeta, omega, offset, length, mass_per_length):
+    """Force of a rigid uniform blade on a lag hinge at radius ``offset`` on the hub, in the
+    plane of rotation (no flap), rotating frame, N; hub fixed, Omega steady, no aerodynamic
+    load. ``zeta`` is the lag angle, positive in the direction of rotation (the FMU's
+    `root.lag_angle`); ``dzeta``, ``ddzeta`` its first and second time derivatives (1/s,
+    1/s^2: time, not azimuth). Returns (F_r, F_t): along e_r (outward) and e_t (direction of
+    rotation).
+
+    Derivation (ours). The point rho along the blade is at p = e e_r + rho s, s = cos(zeta) e_r
+    + sin(zeta) e_t, s_perp = -sin(zeta) e_r + cos(zeta) e_t; with k the shaft (k x e_r = e_t,
+    k x e_t = -e_r, so k x s = s_perp, k x s_perp = -s), the inertial acceleration is
+    a = p_rel'' + 2 Omega k x p_rel' - Omega^2 p = rho zeta_tt s_perp - rho (zeta_t^2
+    + 2 Omega zeta_t) s - Omega^2 (e e_r + rho s). The force on the hub is F = -int m a drho
+    (the hinge carries it; no other load acts), with M = m L, S = m L^2/2::
+
+        F_r = S zeta_tt sin(zeta) + S (zeta_t^2 + 2 Omega zeta_t) cos(zeta) + Omega^2 (e M + S cos(zeta))
+        F_t = -S zeta_tt cos(zeta) + S (zeta_t^2 + 2 Omega zeta_t) sin(zeta) + Omega^2 S sin(zeta)
+
+    To first order in the motion: F_r = Omega^2 (e M + S) + 2 Omega S zeta_t (the centrifugal
+    force and the Coriolis force of the lagging blade), F_t = -S zeta_tt + Omega^2 S zeta.
+    """
+    z = np.asarray(zeta, dtype=float)
+    zt = np.asarray(dzeta, dtype=float)
+    ztt = np.asarray(ddzeta, dtype=float)
+    mass = mass_per_length * length
+    s = 0.5 * mass_per_length * length * length
+    sz, cz = np.sin(z), np.cos(z)
+    spin = zt * zt + 2.0 * omega * zt
+    f_r = s * ztt * sz + s * spin * cz + omega * omega * (offset * mass + s * cz)
+    f_t = -s * ztt * cz + s * spin * sz + omega * omega * s * sz
+    return f_r, f_t
+
+
 def rotating_to_hub(psi, f_r, f_t, f_u):
     """Rotating-frame components (e_r, e_t, e_u) at azimuth psi to hub body axes (x forward,
     y right, z down): f_r e_r + f_t e_t + f_u e_u with the module docstring's unit vectors."""

@@ -375,6 +375,44 @@ def test_root_force_against_the_kinematics():
     assert f_r == pytest.approx(scale * math.cos(0.05), rel=1e-15) and f_t == 0.0 and f_u == 0.0
 
 
+def test_lag_hinge_root_force_against_the_kinematics():
+    """lag_hinge_root_force against minus the resultant of m times the acceleration of the
+    blade's points, written in the inertial frame (x along the blade at t = 0, the hub turning
+    counter-clockwise at Omega) and differentiated twice by central differences (truncation
+    h^2/12 of the fourth derivative, (Omega h)^2/12 ~ 1e-8 relative at h = 1e-5 s, and the
+    rounding of positions of 4 m over h^2, 4e-8 relative: tolerance 1e-7 of the centrifugal
+    force), the resultant by 32-point Gauss over the span, for a lag motion with 1/rev and
+    3/rev."""
+    omega, offset, length, m = 30.0, 0.3, 4.0, 10.0
+    amp = ((0.05, 1.0, 0.2), (0.01, 3.0, -0.4))  # (amplitude, frequency / Omega, phase)
+
+    def zeta(t, d=0):
+        return sum(a * (n * omega) ** d * math.cos(n * omega * t + ph + d * math.pi / 2)
+                   for a, n, ph in amp)
+
+    xg, wg = np.polynomial.legendre.leggauss(32)
+    rho, w = 0.5 * length * (xg + 1), 0.5 * length * wg
+
+    def momentum_points(t):
+        psi = omega * t
+        er = np.array([math.cos(psi), math.sin(psi)])
+        et = np.array([-math.sin(psi), math.cos(psi)])
+        z = zeta(t)
+        s = math.cos(z) * er + math.sin(z) * et
+        return offset * er[:, None] + rho[None, :] * s[:, None], er, et
+
+    h = 1e-5
+    scale = omega**2 * (offset * m * length + 0.5 * m * length**2)
+    for t in (0.0, 0.011, 0.05, 0.13):
+        (pm, _, _), (p0, er, et), (pp, _, _) = (momentum_points(t + k * h) for k in (-1, 0, 1))
+        acc = (pp - 2 * p0 + pm) / h**2
+        force = -(m * acc) @ w
+        f_r, f_t = rr.lag_hinge_root_force(zeta(t), zeta(t, 1), zeta(t, 2), omega, offset,
+                                           length, m)
+        assert abs(f_r - force @ er) < 1e-7 * scale, (t, f_r, force @ er)
+        assert abs(f_t - force @ et) < 1e-7 * scale, (t, f_t, force @ et)
+
+
 @pytest.mark.parametrize(
     "call, name",
     [
