@@ -37,9 +37,16 @@ fn airfoil_params() -> Parameters {
 /// centre, Ω² m e² more (e = 5.9 cm under the airfoil source). So (1) with ΔI + m e² given to
 /// the uniform beam the two agree to round-off (measured 1.4e-13; bound 1e-6), and (2) as they
 /// stand the torsion frequency differs by the first-order shift of that term,
-/// Δf/f ≈ ½ Ω² m e² / (ω_t² I_sc) (measured 0.89 % against 0.81 % predicted: the rest is the
-/// flap–torsion coupling through e; bound: within 25 % of the prediction), the flap ones by
-/// less (measured 2e-7, 0.30 %, 0.37 % for the first three; bound the torsion shift).
+/// Δf/f ≈ ½ Ω² m e² / (ω_t² I_sc) for a pure torsion mode (measured 0.89 % against 0.81 %:
+/// the mode is not pure, it carries flap through e). Checked exactly to first order instead:
+/// the term adds ΔK to the uniform model's stiffness (M unchanged), so in the uniform model's
+/// mass-normalised modes Φ, with Δ = ΦᵀΔKΦ, the torsion eigenvalue moves to
+/// λ_t + Δ_tt + Σ_{j≠t} Δ_tj²/(λ_t − λ_j) + O(Δ³) (Rayleigh–Schrödinger perturbation; Wilkinson,
+/// *The Algebraic Eigenvalue Problem*, ch. 2): the exact eigenvalue of the blade with the term
+/// (its 12 lowest modes; the farther ones, with larger gaps, contribute less) lies within the
+/// third-order remainder of that, bounded by twice the second-order term times the largest
+/// ratio of a coupling (and of Δ_tt) to its gap. The flap ones move by less (measured
+/// 2e-7, 0.30 %, 0.37 % for the first three; bound the torsion shift).
 #[test]
 fn uniform_table_gives_the_papers_uniform_blade() {
     let p = airfoil_params();
@@ -88,15 +95,48 @@ fn uniform_table_gives_the_papers_uniform_blade() {
         freq(&uniform, ModeKind::Torsion, 1),
         freq(&coupled, ModeKind::Torsion, 1),
     );
+    let shift = fc / ft - 1.0;
+    let fe_u = p.fe_model(&section, None, omega, pitch).unwrap();
+    let fe_m = p.fe_model(&same_term, None, omega, pitch).unwrap();
+    assert!(
+        (&fe_m.mass - &fe_u.mass).amax() == 0.0,
+        "the term is a stiffness"
+    );
+    let dk = &fe_m.stiffness - &fe_u.stiffness;
+    let phi = &uniform.shapes;
+    let delta = phi.transpose() * &dk * phi;
+    let t = uniform.nth_index(ModeKind::Torsion, 1).unwrap();
+    let lam = &uniform.eigenvalues;
+    let first = lam[t] + delta[(t, t)];
+    let others = || (0..lam.len()).filter(move |&j| j != t);
+    // The second-order term and its third-order remainder's scale: the largest ratio of a
+    // coupling to its gap times the second-order term (and Δ_tt over the gaps, the shift of
+    // the denominators).
+    let second: f64 = others()
+        .map(|j| delta[(t, j)].powi(2) / (lam[t] - lam[j]))
+        .sum();
+    let ratio = others()
+        .map(|j| (delta[(t, j)].abs() + delta[(t, t)].abs()) / (lam[t] - lam[j]).abs())
+        .fold(0.0, f64::max);
+    let exact = matched.eigenvalues[matched.nth_index(ModeKind::Torsion, 1).unwrap()];
     let w = std::f64::consts::TAU * ft;
     let i_sc = b.polar_inertia() + me2;
-    let predicted = 0.5 * omega * omega * me2 / (w * w * i_sc);
-    let shift = fc / ft - 1.0;
-    eprintln!("torsion: uniform {ft} coupled {fc} shift {shift:e} predicted {predicted:e}");
-    assert!(
-        (shift / predicted - 1.0).abs() < 0.25,
-        "{shift} vs {predicted}"
+    let pure = 0.5 * omega * omega * me2 / (w * w * i_sc);
+    eprintln!(
+        "torsion: uniform {ft} coupled {fc} shift {shift:e} (pure-torsion estimate {pure:e}); \
+         eigenvalue {exact} against first order {first}, off by {:e}, second-order sum {second:e}",
+        exact - first
     );
+    let third = 2.0 * ratio * second.abs();
+    eprintln!(
+        "  second order leaves {:e}, third-order scale {third:e}",
+        exact - first - second
+    );
+    assert!(
+        (exact - first - second).abs() <= third + 1e-12 * exact,
+        "{exact} vs {first} + {second} (third order {third})"
+    );
+    assert!(delta[(t, t)] > 0.0 && second.abs() < 0.1 * delta[(t, t)]);
     for n in 1..=3 {
         let (a, b) = (
             freq(&uniform, ModeKind::Bending, n),
