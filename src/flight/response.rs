@@ -611,6 +611,12 @@ impl FlightResponse {
                 );
             }
             if want {
+                // The strip's load acts on the deflected section, whose normal and chord
+                // directions are b − w′ a and e_t − v′ a to first order (a, b the coned axis and
+                // flap direction): its axial part −(F_n w′ + F_t v′) dx, first order in the
+                // deflection under the steady lift (the tilt of the thrust with the disc).
+                let lag_slope = if self.lag { dq(&ws[4 * n..5 * n]) } else { 0.0 };
+                ints.radial -= gn * dq(&ws[n..2 * n]) + gt * lag_slope;
                 ints.lift += gn;
                 ints.lift_moment += st.r * gn;
                 ints.normal_moment += st.x * gn;
@@ -629,7 +635,7 @@ impl FlightResponse {
                 + bn * inr.torque_n[1]
                 + a0t * inr.torque_t[0]
                 + bt * inr.torque_t[1];
-            ints.radial = -(a0r * nm[0] + br * nm[1]);
+            ints.radial -= a0r * nm[0] + br * nm[1];
             self.gyro.add_root_linear(rates, qd, &mut ints.coriolis);
             let c = ints.coriolis;
             ints.normal += c.normal;
