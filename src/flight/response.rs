@@ -199,9 +199,6 @@ pub struct FlightResponse {
     gyro: Gyroscopic,
     /// (sin β_p, cos β_p).
     cone: (f64, f64),
-    /// The axial centrifugal force of the coned blade beyond the structure's tension,
-    /// Ω² cos β_p (1 − cos β_p) r₀ ∫ m (the tension takes r₀ + x for r₀ cos β_p + x), N.
-    cone_tension: f64,
     probes: Vec<(f64, Shapes)>,
     /// φ′_w(0), φ′_v(0) per mode when the root is hinged.
     root_slope: Option<Vec<f64>>,
@@ -308,7 +305,7 @@ impl FlightResponse {
                     (d.m_ww, 0.0)
                 };
                 add(x, wt * h, d.m_ww, d.m_wphi, m_v, m_vphi, &shapes_at(x));
-                tension += wt * h * d.cf * (c.root_offset + x);
+                tension += wt * h * d.cf;
             }
         }
         if let Some(t) = fe.tip {
@@ -343,7 +340,6 @@ impl FlightResponse {
             &xs,
         );
         let om = setup.omega;
-        let cone_tension = om * om * cb * (1.0 - cb) * c.root_offset * inertia.normal[0];
         let mq = &fe.mass * u0;
         let mut y = vec![0.0; 2 * n];
         for (i, phi) in phis.iter().enumerate() {
@@ -364,7 +360,6 @@ impl FlightResponse {
             inertia,
             gyro,
             cone: (sb, cb),
-            cone_tension,
             probes,
             root_slope,
             root_lag_slope,
@@ -567,11 +562,27 @@ impl FlightResponse {
                 0.0
             };
             let vd = if self.lag { dv(&ws[3 * n..4 * n]) } else { 0.0 };
-            let ut = om * rh + gust + vt + rh * ct + z * dt + vd;
+            // On a coned blade the rotation carries the deflection u = w b + v e_t with the
+            // transport velocity Ω n × u = −Ω w sin βp e_t − Ω v e_r (the velocity of the
+            // deformed position in the rotating frame; ours on top of the undeflected
+            // kinematics): −Ω w sin βp along e_t and Ω v sin βp along b, first order in the
+            // deflection (its axial part −Ω v cos βp reaches U_P only through a product with
+            // w′ and is left out). Zero without a cone.
+            let (ut_transport, up_transport) = if sb != 0.0 {
+                let w = dq(&ws[..n]);
+                let v = if self.lag { dq(&ws[3 * n..4 * n]) } else { 0.0 };
+                (-om * sb * w, om * sb * v)
+            } else {
+                (0.0, 0.0)
+            };
             let sr = vr + rh * cr + z * dr;
             let sn = inflow_at(rh) + vn + rh * cn + z * dn;
             let ur = -(cb * sr + sb * sn);
-            let up = cb * sn - sb * sr + wd + wx * ur;
+            // The section's normal and chord turned by w′ and v′: the radial flow's parts
+            // w′ U_R normal to it and v′ U_R along the chord.
+            let vx = if self.lag { dq(&ws[4 * n..5 * n]) } else { 0.0 };
+            let ut = om * rh + gust + vt + rh * ct + z * dt + vd + ut_transport + vx * ur;
+            let up = cb * sn - sb * sr + wd + wx * ur + up_transport;
             let theta = theta0 + s.twist * x / self.length + th;
             (ut, up, theta)
         };
@@ -808,8 +819,7 @@ impl FlightResponse {
         // flap direction's part, Ω² sin²βp ∫ m w, is the structure's softening in shear_k).
         let (sb, cb) = self.cone;
         let om = self.setup.omega;
-        o.root_radial =
-            self.tension + ints.radial + self.cone_tension - om * om * sb * cb * sums.mass_w;
+        o.root_radial = self.tension + ints.radial - om * om * sb * cb * sums.mass_w;
         o.precone = self.setup.precone;
         let q: Vec<f64> = self.y.iter().step_by(2).copied().collect();
         let dot = |a: &[f64]| a.iter().zip(&q).map(|(x, y)| x * y).sum::<f64>();

@@ -343,7 +343,7 @@ impl Model {
         for (e, dens) in fe.densities.iter().enumerate() {
             let (xa, h) = (fe.mesh.nodes()[e], fe.mesh.length_of(e));
             for &(xi, wt, ref d) in dens {
-                tension += wt * h * d.cf * (c.root_offset + xa + xi * h);
+                tension += wt * h * d.cf;
             }
         }
         if let Some(t) = &fe.tip {

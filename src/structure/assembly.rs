@@ -177,7 +177,7 @@ impl FeModel {
             m_phiphi: i_sc,
             ei_ww: s.flap_stiffness,
             tension: s.mass * om2 * (r0 * (l - x) + 0.5 * (l * l - x * x)),
-            cf: s.mass * om2,
+            cf: s.mass * om2 * (r0 + x),
             gj: s.torsion_stiffness,
             k_phiphi: k_prop,
             k_w1phi: -c_coef * (r0 + x),

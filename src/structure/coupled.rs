@@ -15,18 +15,19 @@
 //! T = ½∫ [m (v̇² + ẇ²) + 2 m e φ̇ (cos θ ẇ − sin θ v̇) + (I_f + I_e) φ̇²] + T_tip
 //! U = ½∫ [EI_e' (ĉ·κ)² + EI_f (n̂·κ)² + GJ φ'² + T(x)(v'² + w'²)]
 //!   − ½Ω²∫ m v² + Ω²∫ m e [sin θ vφ + r (cos θ w' − sin θ v') φ] + ½Ω²∫ (I_e − I_f) cos 2θ φ²
-//! T(x) = Ω² cos²βp ∫ₓᴸ m (r0 + ξ) dξ,   r = r0 + x
+//! T(x) = Ω² cos βp ∫ₓᴸ m (r0 + ξ cos βp) dξ,   r = r0 + x
 //! ```
 //!
 //! Ours, where it departs from BModes:
 //! - the axial field is condensed out instead of kept: for the low modes axial inertia is
 //!   negligible, `u' = e_T ĉ·κ` minimises `½EA(u' − e_T ĉ·κ)² − ½EA e_T²(ĉ·κ)²`, which leaves
 //!   `EI_e' = EI_e − EA e_T²` (BModes keeps `u` and prints its axial modes among the others);
-//! - precone `βp` scales the tension by `cos²βp` (the axial component of the centrifugal force
-//!   of a coned blade) and adds the out-of-plane softening `−½Ω² sin²βp ∫ m (w + e cos θ φ)²`
+//! - precone `βp` (the blade coned at its root, at `r0` in the hub plane) makes the tension
+//!   `Ω² cos βp ∫ m (r0 + ξ cos βp)` (the axial component of the centrifugal force of the coned
+//!   blade) and adds the out-of-plane softening `−½Ω² sin²βp ∫ m (w + e cos θ φ)²`
 //!   (the flap displacement's radial component `−w sin βp`); BModes leaves precone out of the
 //!   free vibration ([`Compatibility::Bmodes`] does too);
-//! - the tip mass adds `M Ω² (r0 + L) cos²βp` to the tension (BModes adds none; again not in
+//! - the tip mass adds `M Ω² cos βp (r0 + L cos βp)` to the tension (BModes adds none; again not in
 //!   the compatibility mode).
 //!
 //! The inertias `I_f, I_e` are those of the table turned from the inertia axes to the stiffness
@@ -261,7 +262,18 @@ impl CoupledBlade {
             k_phiphi: om2 * (i_e - i_f) * (2.0 * theta).cos() - om2 * sb2 * m * e * e * c * c,
             k_v1phi: -om2 * m * e * r * s,
             k_w1phi: om2 * m * e * r * c,
-            cf: self.tension_factor() * m,
+            cf: self.tension_factor() * m * (self.tension_radius() + x),
+        }
+    }
+
+    /// The radius the tension is taken about: a blade coned at its root, at `r0` in the hub
+    /// plane, has its point ξ at `r0 + ξ cos βp` from the shaft, and the axial part of its
+    /// centrifugal force is `Ω² cos βp (r0 + ξ cos βp) = Ω² cos²βp (r0/cos βp + ξ)` per mass:
+    /// `r0/cos βp` with [`Self::tension_factor`] (`r0` in the compatibility mode).
+    fn tension_radius(&self) -> f64 {
+        match self.compatibility {
+            Compatibility::Physical => self.hub_radius / self.precone.cos(),
+            Compatibility::Bmodes => self.hub_radius,
         }
     }
 
@@ -296,7 +308,7 @@ impl CoupledBlade {
         let nodes: Vec<f64> = self.boundaries.iter().map(|s| s * l).collect();
         let mesh = Mesh::with_root(nodes.clone(), &self.fields(), self.root);
         let n_el = mesh.n_elements();
-        let r0 = self.hub_radius;
+        let r0 = self.tension_radius();
         let factor = self.tension_factor();
         // Under exact sampling the properties have kinks at the table's stations: every
         // integral is split there (exact for the piecewise-linear properties).
@@ -408,7 +420,7 @@ impl CoupledBlade {
             add_k(v, v, -om2 * t.mass);
             // Its axial centrifugal force acting at the offset centre of mass (the span's
             // k_w1φ term): F_t c w'_t φ_t.
-            let f_t = self.tension_factor() * t.mass * (self.hub_radius + self.length);
+            let f_t = self.tension_factor() * t.mass * (self.tension_radius() + self.length);
             add_k(ws, ph, f_t * c);
             add_k(w, w, -om2 * sb2 * t.mass);
             add_k(w, ph, -om2 * sb2 * t.mass * c);
@@ -432,7 +444,10 @@ impl CoupledBlade {
             ixx_lag: t.ixx_lag,
             iyy_flap: t.iyy_flap,
             izz_torsion: t.izz_torsion,
-            axial_cf: physical * self.tension_factor() * t.mass * (self.hub_radius + self.length),
+            axial_cf: physical
+                * self.tension_factor()
+                * t.mass
+                * (self.tension_radius() + self.length),
             inplane_cf: physical * om2 * t.mass,
             flap_cf: physical * om2 * self.precone.sin().powi(2) * t.mass,
         }

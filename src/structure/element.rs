@@ -89,8 +89,9 @@ pub(crate) struct Densities {
     pub k_phiphi: f64,
     pub k_v1phi: f64,
     pub k_w1phi: f64,
-    /// The axial centrifugal force per length and per unit radius, `m Ω²` (`m Ω² cos²βp` with
-    /// precone): not in the matrices (the tension `T` carries it), for the root loads.
+    /// The axial centrifugal force per length at `x`, `m Ω² (r0 + x)` (`m Ω² cos βp (r0 +
+    /// x cos βp)` with precone, the blade coned at its root): not in the matrices (the tension
+    /// `T` carries it), for the root loads.
     pub cf: f64,
 }
 

@@ -9,8 +9,9 @@ coned by `rotor.precone`, `solver.modes` = 2 (the two hinge rotations). In vacuu
 
 (a) the C API linearization (rb_instance_new_at, rb_instance_linearize; the library loaded by
     examples/ground_resonance.load) against the reference's closed-form eigenvalues at
-    β_p = 0, 2.5° and 10°, to 1e-3 of their modulus (10°: a strict xfail, the structure's
-    centrifugal tension, TENSION_BUG; the diagnosis is a test that passes);
+    β_p = 0, 2.5° and 10°, to 1e-3 of their modulus (the blade coned at its hinge, the
+    structure's tension Ω² cos β_p ∫ m (e + ξ cos β_p); coned about the hub centre instead the
+    lag frequency would be 6.2e-3 low at 10°);
 (b) an fmpy co-simulation started with the flap alone (init.w_slope, the flap angle of the
     hinged blade): the lag follows through the Coriolis coupling, and the frequencies and
     decay rates fitted to root.flap_angle and root.lag_angle are the reference's to 1e-3.
@@ -19,8 +20,10 @@ In hover (`aero.model = blade_element`, external uniform inflow λ = 0.05, linea
 
 (c) without precone, the linearization about the undeflected blade against the reference's at
     the same point, to 1e-3;
-(d) Ormiston & Hodges' eigenvalues and flap-lag stability boundary about the equilibrium, the
-    precone relieving the cone: strict xfails (TRANSPORT_GAP), with the diagnosis as a test;
+(d) Ormiston & Hodges' eigenvalues about the equilibrium, the precone relieving the cone, to
+    1e-3 (measured 4.7e-4), and about the undeflected axis against the reference there, with
+    and without the transport velocity of the deflection in the section velocity (the model
+    has it); the flap-lag stability boundary, a strict xfail (TRANSPORT_GAP: 1.1e-3 high);
     without precone, the model started in its hover equilibrium (init.state = equilibrium):
     the boundary, a strict xfail (2.6 % low).
 
@@ -56,7 +59,6 @@ from native import _check  # noqa: E402
 OMEGA, E, L, MASS = 44.5, 0.5, 4.91, 10.0
 K_BETA, K_ZETA = 2e5, 5e4
 EI = 1e9
-PRECONES = [0.0, 2.5, 10.0]
 
 
 def reference(**kw):
@@ -160,19 +162,8 @@ def lib(fmu_path):
     return ex.load(fmu_path)
 
 
-# The structure's centrifugal tension is that of a blade coned about the hub centre, T(x) =
-# Ω² cos²β_p ∫ₓᴸ m (e + ξ) dξ (src/structure/coupled.rs), where the blade coned about its hinge at
-# radius e (INTERFACE hinge.offset, and the flight engine's own kinematics r = e e_r + x a) has
-# Ω² cos β_p ∫ₓᴸ m (e + ξ cos β_p) dξ: the hinge-offset part is short by a factor cos β_p. The
-# flap and lag stiffnesses are short by Ω² e S cos β_p (1 − cos β_p), 1781 N m at 10° here: the
-# lag frequency 6.2e-3 low, the flap 8.6e-4 (2.5°: 3.5e-4, 7.5e-5).
-TENSION_BUG = pytest.mark.xfail(
-    strict=True, raises=AssertionError, reason="the structure's tension takes the hinge at radius e cos β_p: "
-    "the stiffnesses short by Ω² e S cos β_p (1 − cos β_p) (6.2e-3 on the lag frequency at 10°)")
-
-
 @pytest.mark.parametrize("c_zeta", [0.0, 2000.0])
-@pytest.mark.parametrize("precone_deg", [0.0, 2.5, pytest.param(10.0, marks=TENSION_BUG)])
+@pytest.mark.parametrize("precone_deg", [0.0, 2.5, 10.0])
 def test_linearization_has_the_coupled_frequencies(lib, blade_file, precone_deg, c_zeta):
     """The C API linearization's two modes against the reference's closed form (M, G, D, K at
     the coned undeflected axis, module docstring), each eigenvalue to 1e-3 of its modulus
@@ -203,23 +194,6 @@ def test_linearization_has_the_coupled_frequencies(lib, blade_file, precone_deg,
         print(f"  without the Coriolis term: off by {off:.2%}")
         assert off > 3e-3
     assert err_f < 1e-3 and err_l < 1e-3
-
-
-@pytest.mark.parametrize("precone_deg", PRECONES)
-def test_linearization_is_the_blade_hinged_at_radius_e_cos_precone(lib, blade_file, precone_deg):
-    """The diagnosis of the 10° failure above: the model's eigenvalues are the reference's with
-    the hinge moved to radius e cos β_p (the blade coned about the hub centre), Coriolis
-    coupling and lag damper included, to 1e-4 (measured 2.3e-5, the residual elasticity, at
-    every precone): the one discrepancy is the hinge-offset part of the centrifugal tension."""
-    bp = math.radians(precone_deg)
-    ref = reference(precone=bp, c_zeta=2000.0)
-    moved = ref.with_(offset=E * math.cos(bp))
-    eig = np.linalg.eigvals(linearize(lib, parameters(blade_file, ref))[0])
-    for want in reference_eigenvalues(moved):
-        err = abs(nearest(eig, want) - want) / abs(want)
-        print(f"\nprecone {precone_deg}: {nearest(eig, want):.6f}, hinge at e cos b_p {want:.6f}, "
-              f"{err:.1e}")
-        assert err < 1e-4
 
 
 def cosimulate(fmu_path, params, stop, step, outputs=("root.flap_angle", "root.lag_angle"),
@@ -329,8 +303,7 @@ def state_matrix(ref, q0=(0.0, 0.0)):
     return np.block([[np.zeros((2, 2)), np.eye(2)], [-minv @ k, -minv @ (gyro + damp)]])
 
 
-@pytest.mark.parametrize("precone_deg, omega", [(2.5, OMEGA),
-                                               pytest.param(10.0, 30.0, marks=TENSION_BUG)])
+@pytest.mark.parametrize("precone_deg, omega", [(2.5, OMEGA), (10.0, 30.0)])
 def test_cosimulated_flap_start_has_the_coupled_modes(fmu_path, lib, blade_file, precone_deg,
                                                       omega):
     """fmpy co-simulation (1 ms steps, 1.5 s) of the blade released from a 1e-3 rad flap
@@ -465,17 +438,15 @@ def test_cone_relieved_blade_is_at_equilibrium_in_flap():
     assert 0.02 < b.precone < 0.2
 
 
-# The blade-element engine takes the section's air velocity from the rotation at the
-# undeformed position, Ω n × r₀, plus the elastic velocity: the transport velocity Ω n × u of
-# the deflection u is left out. Without a cone it has no aerodynamic part of first order; on a
-# coned blade it has −Ω w sin β_p in plane and Ω v sin β_p normal to the section (the reference:
-# dU_T/dβ = −Ω ρ sin β_p, dU_P/dζ = Ω ρ sin β_p). With the precone relieving the cone
-# (2.65°) they move the lag eigenvalue by 2.3e-3 and carry the flap-lag instability: the
-# model has none.
+# The model linearizes about the undeflected coned axis (with the transport velocity
+# Ω n × u of the deflection in the section velocity: −Ω w sin β_p in plane, Ω v sin β_p
+# normal to the section), the reference's boundary is about its own equilibrium (the lag
+# deflected by the induced drag, ζ0 = −2.9e-3 rad, and the lag difference above): the lower
+# lag boundary comes out 1.1e-3 above the reference's, against the 1e-3 asked.
 TRANSPORT_GAP = pytest.mark.xfail(
-    strict=True, raises=AssertionError, reason="the blade-element aerodynamics leave the "
-    "transport velocity Ω n × u of the deflection out of the section velocity (first order on "
-    "a coned blade): the lag eigenvalue 2.3e-3 off, no flap-lag instability")
+    strict=True, raises=AssertionError, reason="linearized about the undeflected axis, not "
+    "the reference's equilibrium (ζ0 = −2.9e-3 rad): the lag stability boundary 1.1e-3 above "
+    "Ormiston & Hodges' (1.09965 against 1.09840), the 1e-3 asked")
 
 
 def model_lag_real(lib, blade_file, ref):
@@ -484,13 +455,13 @@ def model_lag_real(lib, blade_file, ref):
     return max(g.real for g in hover_eigenvalues(lib, blade_file, ref))
 
 
-@TRANSPORT_GAP
 def test_ormiston_hodges_eigenvalues_at_the_equilibrium(lib, blade_file):
     """Ormiston & Hodges (1972) in hover, the precone relieving the cone (cone_relieved,
     θ0 = 0.2, λ = 0.05, ν_β = 1.1, ν_ζ = 1.0): the C API linearization against the reference
     linearized about its equilibrium (β0 = 0 relative to the precone, ζ0 = −2.9e-3 rad from
     the induced drag; fl.eigenvalues), each eigenvalue to 1e-3. (About the undeflected axis,
-    the model's linearization point, the reference's eigenvalues are within 1e-4 of these.)"""
+    the model's linearization point, the reference's eigenvalues are within 1e-4 of these.)
+    Measured: flap 4.2e-4, lag 4.7e-4."""
     ref = cone_relieved(nu_zeta=1.0, **OH_CASE)
     got = hover_eigenvalues(lib, blade_file, ref)
     want = fl.eigenvalues(ref)
@@ -500,24 +471,34 @@ def test_ormiston_hodges_eigenvalues_at_the_equilibrium(lib, blade_file):
         assert err < 1e-3
 
 
+def undeflected_reference(ref, got, transport_velocity):
+    """The reference's two modes linearized about the undeflected coned axis (the model's
+    linearization point), nearest the model's."""
+    mass, gyro, damp, k = fl.linearized(ref, np.zeros(2), transport_velocity=transport_velocity)
+    minv = np.linalg.inv(mass)
+    a = np.block([[np.zeros((2, 2)), np.eye(2)], [-minv @ k, -minv @ (gyro + damp)]])
+    return upper_modes(a, got)
+
+
 @pytest.mark.parametrize("nu_zeta", [0.9, 1.0, 1.15])
-def test_ormiston_hodges_gap_is_the_transport_velocity(lib, blade_file, nu_zeta):
-    """The diagnosis of the two failures around it: the reference linearized about the
-    undeflected coned axis without the transport velocity of the deflection in the section
-    velocity (fl.linearized(..., transport_velocity=False)) has the model's eigenvalues, flap
-    to 1e-4 (measured 2e-5), lag to 1e-3 (measured 3.7e-4 to 6e-4: a lag stiffness or damping
-    difference of the aerodynamics not found yet); with it the lag is 2.3e-3 off."""
+def test_ormiston_hodges_about_the_undeflected_axis(lib, blade_file, nu_zeta):
+    """The model linearizes about the undeflected coned axis: against the reference linearized
+    there (fl.linearized about (0, 0)), with the transport velocity Ω n × u of the deflection
+    in the section velocity, each eigenvalue to 1e-3 (measured: flap 2e-5, lag 3.7e-4 to
+    5.9e-4, a lag difference of the aerodynamics not found yet); without the term in the
+    reference the lag is off by more, 1.0e-3 to 1.5e-3 (asserted: the comparison sees it)."""
     ref = cone_relieved(nu_zeta=nu_zeta, precone=cone_relieved(nu_zeta=1.0, **OH_CASE).precone,
                         **OH_CASE)
     got = hover_eigenvalues(lib, blade_file, ref)
-    mass, gyro, damp, k = fl.linearized(ref, np.zeros(2), transport_velocity=False)
-    minv = np.linalg.inv(mass)
-    a = np.block([[np.zeros((2, 2)), np.eye(2)], [-minv @ k, -minv @ (gyro + damp)]])
-    want = upper_modes(a, got)
+    want = undeflected_reference(ref, got, True)
+    without = undeflected_reference(ref, got, False)
     errs = [abs(g - w) / abs(w) for g, w in zip(got, want)]
-    print(f"\nnu_zeta {nu_zeta}: model {got[0]:.5f}, {got[1]:.5f}; reference without the "
-          f"transport velocity {want[0]:.5f}, {want[1]:.5f}: {errs[0]:.1e}, {errs[1]:.1e}")
-    assert errs[0] < 1e-4 and errs[1] < 1e-3
+    gap = abs(got[1] - without[1]) / abs(without[1])
+    print(f"\nnu_zeta {nu_zeta}: model {got[0]:.5f}, {got[1]:.5f}; reference {want[0]:.5f}, "
+          f"{want[1]:.5f}: {errs[0]:.1e}, {errs[1]:.1e}; without the transport velocity the "
+          f"lag is {gap:.1e} off")
+    assert errs[0] < 1e-3 and errs[1] < 1e-3
+    assert gap > errs[1]
 
 
 def lag_boundary(real_part, lo, hi, tol=1e-10):
@@ -568,8 +549,8 @@ def test_ormiston_hodges_stability_boundary(lib, blade_file):
     strict=True, raises=AssertionError,
     reason="about its deflected hover equilibrium (init.state = equilibrium, cone 0.038 rad) "
     "the model's lag stability boundary lies 2.6 % below Ormiston & Hodges' (1.0079 against "
-    "1.0352): it is linear in the deflection about the undeflected axis (no transport "
-    "velocity of the deflection, no geometric stiffness of the cone)")
+    "1.0352): it is linear in the deflection about the undeflected axis (products of the "
+    "static cone with the motion, its transport velocity and geometric stiffness, left out)")
 def test_ormiston_hodges_stability_boundary_from_the_equilibrium_start(lib, blade_file):
     """Ormiston & Hodges (1972) without precone (θ0 = 0.2, λ = 0.05, ν_β = 1.1, e = 0): the
     model started in its static hover equilibrium (init.state = equilibrium: cone 0.038 rad,
