@@ -1,0 +1,785 @@
+//! Newton's law for every component of the root and hub loads, from the blade's own kinematics
+//! (`tests/hub_newton.rs` checks the radial force and the mean hub force only).
+//!
+//! **What is compared.** The load a blade puts on its support is what the other loads on it
+//! (air, gravity) leave over from the rate of change of its momentum:
+//!
+//! ```text
+//! root.force  = F_ext − dP/dt,              P   = ∫ m v_abs dx,
+//! root.moment = M_ext,O − dH_O/dt − V_O × P,  H_O = ∫ (p − p_O) × m v_abs dx + ∫ h_section dx,
+//! ```
+//!
+//! about the root point O (the hinge or the clamp at r₀ e_r, moving at V_O); `hub.force`,
+//! `hub.moment` the same for all the blades about the hub centre. The test writes the
+//! kinematics out itself: the deflections w, v, the twist θ and their rates at its own
+//! quadrature stations (five Gauss points per element), rebuilt from the model's modal state
+//! (`Model::dynamic_state`) and mode shapes (`Model::modes`, interpolated by the finite-element
+//! model's own shape functions, `FeModel::interpolate`), the point of the blade at
+//! p = r₀ e_r + (x + u_a) e_r + v e_t + w n with the foreshortening u_a = −½ ∫₀ˣ (w′² + v′²),
+//! its absolute velocity v_abs = V_h + (Ω n + ω_h) × p + ṗ_rel (hub translation, rotor speed,
+//! hub rate, elastic motion), the section's angular momentum J ω_s of its own rotation (the
+//! polar inertia I_p = I_f + I_l on the twist rate, the flap and lag inertias on the slope
+//! rates and the frame's rate). The derivatives are central differences of these momenta over
+//! the model stepped at fine steps, expressed in the hub frame (which turns at ω_h:
+//! d/dt|inertial = d/dt|hub + ω_h ×). The air's load is the test's own strip theory (docs/model.md
+//! §8, "Strip loads", written out here) at the same kinematics, gravity `hub.gravity`.
+//!
+//! **Tolerances** (per component, measured from the run itself, not typed in):
+//! - *the finite differences*: the fourth-order central difference D₄(h) (error h⁴ f⁽⁵⁾/30);
+//!   its error is estimated by Richardson, |D₄(2h) − D₄(h)|/15, taken twice;
+//! - *what the linear model leaves out*: the model is linear in the deflection about the
+//!   undeflected axis (docs/model.md §8, "What is left out": the hub-motion loads at the
+//!   undeformed axis, the rotary inertia's gyroscopic terms; the radial force without the
+//!   foreshortening's centrifugal part). The test's kinematics keep every term; the second-order
+//!   parts are switched off one at a time — the foreshortening, the deflection × deflection-rate
+//!   products in the lever arms, the hub rate acting on the deflection, the section's rotary
+//!   inertia beyond the twist, the external loads at the deflected position — and the largest
+//!   change each makes in each component over the run, summed, taken twice, bounds what the model
+//!   may miss (it keeps some of those terms and leaves out others);
+//! - *the quadrature of the air*: the model integrates the strips by three Gauss points per
+//!   element (docs/model.md §8); the test's five-point integral against its own three-point one
+//!   bounds that rule's error (the kink of U_T|U_T| in reverse flow), taken twice;
+//! - a floor of 10⁻⁹ of the load scale Ω²(r₀M + S) (N; times l for moments): the step's own
+//!   integration error (`solver.tolerance` = 10⁻¹², relative) and rounding.
+//!
+//! The first-order content of each component (its largest value beyond the steady centrifugal
+//! force) is asserted to exceed the tolerance, so that the checks bite: the Coriolis force of the
+//! lagging blade (2Ω ∫ m v̇ dx in the radial force) and the hub motion's loads are many times the
+//! tolerance.
+
+use nalgebra::{DVector, Vector3};
+use rotorblade::blade::{BeamSection, BladeTable, Station};
+use rotorblade::model::{
+    AeroModel, InflowKind, InitState, Input, Inputs, Model, Parameters, PitchMode, RootKind,
+};
+use std::f64::consts::TAU;
+use std::sync::Arc;
+
+type V3 = Vector3<f64>;
+
+const MASS: f64 = 8.0;
+const LENGTH: f64 = 4.5;
+/// The section's flap and lag mass moments of inertia, kg m: equal, so that the propeller
+/// moment ΔI Ω² is zero and the section's inertia is isotropic about the chord and the
+/// thickness (the pitch does not enter its angular momentum).
+const I_SECTION: f64 = 0.005;
+const OMEGA: f64 = 40.0;
+/// The fine step of the finite differences, s (Ωh = 0.002 rad: the rotor's harmonics are
+/// differentiated to (Ωh)⁴/30 ≈ 5·10⁻¹³; the blade's highest kept modes, below 2·10³ rad/s,
+/// to 10⁻⁵ of their part).
+const H: f64 = 5e-5;
+/// Rotor radius of the air's cases (root offset + length), m.
+const CHORD: f64 = 0.27;
+
+/// The blade: Bo 105-like bending and torsion (D_t = 5005 N m² of the paper, flap 2.2 kN m²,
+/// lag 22 kN m²) times `stiff`; uniform, the centre of mass on the elastic axis.
+#[derive(Clone, Copy)]
+struct Case {
+    name: &'static str,
+    stiff: f64,
+    hinged: bool,
+    e: f64,
+    blades: i32,
+    aero: bool,
+    w_slope: f64,
+    v_slope: f64,
+    theta_slope: f64,
+}
+
+fn params(c: &Case) -> Parameters {
+    let sec = BeamSection {
+        mass: MASS,
+        flap_inertia: I_SECTION,
+        lag_inertia: I_SECTION,
+        flap_stiffness: 2.2e3 * c.stiff,
+        lag_stiffness: 2.2e4 * c.stiff,
+        torsion_stiffness: 5.0e3 * c.stiff,
+        axial_stiffness: 1e10,
+        ..BeamSection::default()
+    };
+    let st = |s| Station {
+        span_fraction: s,
+        section: sec,
+    };
+    let table = BladeTable::new(vec![st(0.0), st(1.0)], true, true, true).expect("table");
+    let mut p = Parameters {
+        blade_table: Some(Arc::new(table)),
+        length: LENGTH,
+        root_offset: c.e,
+        omega: OMEGA,
+        pitch_base: if c.aero { 0.12 } else { 0.0 },
+        damping_ratio: 0.02,
+        elements: 8,
+        modes: 8,
+        init_state: InitState::Paper,
+        w_slope: c.w_slope,
+        v_slope: c.v_slope,
+        theta_slope: c.theta_slope,
+        ..Parameters::default()
+    };
+    p.section.chord = CHORD;
+    p.pitch_mode = PitchMode::Fixed;
+    let f = &mut p.flight;
+    f.model = if c.aero {
+        AeroModel::BladeElement
+    } else {
+        AeroModel::None
+    };
+    if c.hinged {
+        f.root = RootKind::Hinged;
+        f.hinge_offset = c.e;
+        f.flap_stiffness = 2000.0;
+        f.lag_stiffness = 1.5e4;
+        f.lag_damping = 3000.0;
+    } else {
+        f.root = RootKind::Clamped;
+    }
+    f.blades = c.blades;
+    if c.aero {
+        f.inflow = InflowKind::Uniform;
+        f.drag_coefficient = 0.01;
+        f.twist = -0.14;
+    }
+    f.tolerance = 1e-12;
+    p
+}
+
+/// Shape values of every kept mode at one point: (w, w′, θ, v, v′) per mode.
+struct Point {
+    x: f64,
+    dx: f64,
+    s: Vec<[f64; 5]>,
+}
+
+/// The test's quadrature of the span and the shapes there.
+struct Span {
+    n: usize,
+    r0: f64,
+    /// Five Gauss points per element (the momentum, the air).
+    pts: Vec<Point>,
+    /// Three Gauss points per element (the model's documented rule for the air).
+    pts3: Vec<Point>,
+    /// Per element, three Gauss points (exact for the foreshortening's degree-4 integrand).
+    elems: Vec<Vec<Point>>,
+    /// Per point of `pts`: its element, and three Gauss points on [x_e, x].
+    partial: Vec<(usize, Vec<Point>)>,
+}
+
+const G5: [(f64, f64); 5] = [
+    (0.046_910_077_030_668, 0.118_463_442_528_095),
+    (0.230_765_344_947_158, 0.239_314_335_249_683),
+    (0.5, 0.284_444_444_444_444),
+    (0.769_234_655_052_842, 0.239_314_335_249_683),
+    (0.953_089_922_969_332, 0.118_463_442_528_095),
+];
+const G3: [(f64, f64); 3] = [
+    (0.112_701_665_379_258, 5.0 / 18.0),
+    (0.5, 8.0 / 18.0),
+    (0.887_298_334_620_742, 5.0 / 18.0),
+];
+
+impl Span {
+    fn new(m: &Model) -> Span {
+        let fe = m.fe();
+        let n = m.dynamics().n_modes();
+        let phis: Vec<DVector<f64>> = (0..n)
+            .map(|i| m.modes().shapes.column(i).into_owned())
+            .collect();
+        let point = |x: f64, dx: f64| Point {
+            x,
+            dx,
+            s: phis
+                .iter()
+                .map(|p| {
+                    let (w, wx, th) = fe.interpolate(p, x);
+                    let (v, vx) = fe.interpolate_lag(p, x);
+                    [w, wx, th, v, vx]
+                })
+                .collect(),
+        };
+        let nodes = fe.mesh.nodes().to_vec();
+        let rule = |g: &[(f64, f64)], a: f64, b: f64| -> Vec<Point> {
+            g.iter().map(|&(xi, wt)| point(a + xi * (b - a), wt * (b - a))).collect()
+        };
+        let (mut pts, mut pts3, mut elems, mut partial) = (vec![], vec![], vec![], vec![]);
+        for e in 0..nodes.len() - 1 {
+            let (a, b) = (nodes[e], nodes[e + 1]);
+            for p in rule(&G5, a, b) {
+                partial.push((e, rule(&G3, a, p.x)));
+                pts.push(p);
+            }
+            pts3.extend(rule(&G3, a, b));
+            elems.push(rule(&G3, a, b));
+        }
+        Span {
+            n,
+            r0: fe.config.root_offset,
+            pts,
+            pts3,
+            elems,
+            partial,
+        }
+    }
+}
+
+/// The deflection fields at one point from the modal state.
+#[derive(Clone, Copy, Default)]
+struct Fields {
+    w: f64,
+    wx: f64,
+    th: f64,
+    v: f64,
+    vx: f64,
+    wd: f64,
+    wxd: f64,
+    thd: f64,
+    vd: f64,
+    vxd: f64,
+}
+
+fn fields(p: &Point, y: &[(f64, f64)]) -> Fields {
+    let mut f = Fields::default();
+    for (s, &(q, qd)) in p.s.iter().zip(y) {
+        f.w += s[0] * q;
+        f.wx += s[1] * q;
+        f.th += s[2] * q;
+        f.v += s[3] * q;
+        f.vx += s[4] * q;
+        f.wd += s[0] * qd;
+        f.wxd += s[1] * qd;
+        f.thd += s[2] * qd;
+        f.vd += s[3] * qd;
+        f.vxd += s[4] * qd;
+    }
+    f
+}
+
+/// The rotating triad at ψ in hub components (docs/INTERFACE.md, "Frames and signs").
+fn triad(psi: f64) -> (V3, V3, V3) {
+    let (s, c) = psi.sin_cos();
+    (
+        V3::new(-c, s, 0.0),
+        V3::new(s, c, 0.0),
+        V3::new(0.0, 0.0, -1.0),
+    )
+}
+
+/// The hub's motion and the air at one instant, hub components.
+#[derive(Clone, Copy)]
+struct Motion {
+    /// The hub centre's inertial velocity, its angular velocity, gravity.
+    vh: V3,
+    wh: V3,
+    g: V3,
+    /// The air: the hub's airspeed, the uniform inflow (down), the pitch at the root
+    /// (base + collective) and the cyclics, the twist; None under `aero.model = none`.
+    air: Option<Air>,
+}
+
+#[derive(Clone, Copy)]
+struct Air {
+    vel: V3,
+    vi: f64,
+    pitch: f64,
+    cyc: (f64, f64),
+    twist: f64,
+    rho: f64,
+    a: f64,
+    cd0: f64,
+    arm: f64,
+}
+
+/// Which second-order parts of the kinematics are kept (all: the exact reference).
+#[derive(Clone, Copy)]
+struct Keep {
+    foreshortening: bool,
+    arms: bool,
+    hub_rate_on_deflection: bool,
+    rotary: bool,
+    ext_at_deflection: bool,
+}
+
+const ALL: Keep = Keep {
+    foreshortening: true,
+    arms: true,
+    hub_rate_on_deflection: true,
+    rotary: true,
+    ext_at_deflection: true,
+};
+
+/// One blade's momenta and external loads, hub components.
+#[derive(Clone, Copy, Default)]
+struct Momenta {
+    p: V3,
+    /// About the root point O and about the hub centre.
+    h_root: V3,
+    h_centre: V3,
+    f_ext: V3,
+    m_ext_root: V3,
+    m_ext_centre: V3,
+}
+
+impl std::ops::AddAssign for Momenta {
+    fn add_assign(&mut self, o: Momenta) {
+        self.p += o.p;
+        self.h_root += o.h_root;
+        self.h_centre += o.h_centre;
+        self.f_ext += o.f_ext;
+        self.m_ext_root += o.m_ext_root;
+        self.m_ext_centre += o.m_ext_centre;
+    }
+}
+
+/// The strip loads of linear lift (docs/model.md §8, "Strip loads"): F_n up, F_t in the
+/// direction of rotation, M nose-up, per unit span.
+fn strip(air: &Air, ut: f64, up: f64, theta: f64) -> (f64, f64, f64) {
+    let k = 0.5 * air.rho * CHORD * air.a;
+    let fn_ = k * (theta * ut * ut.abs() - up * ut.abs());
+    let ft = -k * (theta * up * ut.abs() - up * up * ut.signum())
+        - 0.5 * air.rho * CHORD * air.cd0 * ut * ut.abs();
+    (fn_, ft, air.arm * fn_)
+}
+
+/// The air's load on the blade at ψ from the kinematics at `pts` (per unit span on n, e_t,
+/// the moment about e_r), integrated: (∫F_n, ∫F_t, ∫M, ∫x F_n, ∫x F_t).
+fn air_integrals(
+    pts: &[Point],
+    y: &[(f64, f64)],
+    psi: f64,
+    mo: &Motion,
+    air: &Air,
+    r0: f64,
+) -> [f64; 5] {
+    let (er, et, n) = triad(psi);
+    let om = OMEGA;
+    let mut out = [0.0; 5];
+    for p in pts {
+        let f = fields(p, y);
+        let r = r0 + p.x;
+        let rel = air.vel + mo.wh.cross(&(er * r));
+        let ut = om * r + rel.dot(&et) + f.vd;
+        let ur = -rel.dot(&er);
+        let upv = air.vi + rel.dot(&n) + f.wd + f.wx * ur;
+        let theta =
+            air.pitch + air.cyc.0 * psi.cos() + air.cyc.1 * psi.sin() + air.twist * p.x / LENGTH;
+        let (fn_, ft, mm) = strip(air, ut, upv, theta);
+        out[0] += p.dx * fn_;
+        out[1] += p.dx * ft;
+        out[2] += p.dx * mm;
+        out[3] += p.dx * p.x * fn_;
+        out[4] += p.dx * p.x * ft;
+    }
+    out
+}
+
+/// One blade at azimuth ψ with modal state `y`: its momenta and the external loads on it.
+fn blade(span: &Span, y: &[(f64, f64)], psi: f64, mo: &Motion, keep: Keep) -> Momenta {
+    let (er, et, n) = triad(psi);
+    let om = OMEGA;
+    let w_frame = n * om + mo.wh;
+    let r0 = span.r0;
+    // The foreshortening's span integrals element by element, then within each element.
+    let g = |pts: &[Point]| {
+        pts.iter().fold((0.0, 0.0), |(a, b), p| {
+            let f = fields(p, y);
+            (
+                a + p.dx * (f.wx * f.wx + f.vx * f.vx),
+                b + p.dx * 2.0 * (f.wx * f.wxd + f.vx * f.vxd),
+            )
+        })
+    };
+    let whole: Vec<(f64, f64)> = span.elems.iter().map(|e| g(e)).collect();
+    let mut out = Momenta::default();
+    for (p, (e, part)) in span.pts.iter().zip(&span.partial) {
+        let f = fields(p, y);
+        let (mut ua, mut uad) = g(part);
+        for wh in &whole[..*e] {
+            ua += wh.0;
+            uad += wh.1;
+        }
+        let (ua, uad) = if keep.foreshortening {
+            (-0.5 * ua, -0.5 * uad)
+        } else {
+            (0.0, 0.0)
+        };
+        let d = er * ua + et * f.v + n * f.w;
+        let dd = er * uad + et * f.vd + n * f.wd;
+        let rho0 = er * p.x;
+        let root = er * r0;
+        let v_rigid = mo.vh + w_frame.cross(&(root + rho0));
+        let turn = if keep.hub_rate_on_deflection {
+            w_frame
+        } else {
+            n * om
+        };
+        let v1 = turn.cross(&d) + dd;
+        let v = v_rigid + v1;
+        let m = MASS * p.dx;
+        out.p += v * m;
+        let arm_v = if keep.arms {
+            (rho0 + d).cross(&v)
+        } else {
+            rho0.cross(&v) + d.cross(&v_rigid)
+        };
+        // The section's own rotation: the twist rate about the axis, the slope rates, the
+        // frame's rate; J = I_f (1 + a′a′) about the deflected axis a′ (I_f = I_l, I_p = 2 I_f).
+        let hs = if keep.rotary {
+            let a = (er + et * f.vx + n * f.wx).normalize();
+            let ws = w_frame + a * f.thd + n * f.vxd - et * f.wxd;
+            (ws + a * ws.dot(&a)) * I_SECTION
+        } else {
+            er * (2.0 * I_SECTION * f.thd)
+        };
+        out.h_root += arm_v * m + hs * p.dx;
+        out.h_centre += root.cross(&v) * m + arm_v * m + hs * p.dx;
+        let at = if keep.ext_at_deflection {
+            rho0 + d
+        } else {
+            rho0
+        };
+        let fg = mo.g * m;
+        out.f_ext += fg;
+        out.m_ext_root += at.cross(&fg);
+        out.m_ext_centre += (root + at).cross(&fg);
+        if let Some(air) = &mo.air {
+            let r = r0 + p.x;
+            let rel = air.vel + mo.wh.cross(&(er * r));
+            let ut = om * r + rel.dot(&et) + f.vd;
+            let ur = -rel.dot(&er);
+            let upv = air.vi + rel.dot(&n) + f.wd + f.wx * ur;
+            let theta = air.pitch
+                + air.cyc.0 * psi.cos()
+                + air.cyc.1 * psi.sin()
+                + air.twist * p.x / LENGTH;
+            let (fn_, ft, mm) = strip(air, ut, upv, theta);
+            let fa = (n * fn_ + et * ft) * p.dx;
+            out.f_ext += fa;
+            out.m_ext_root += at.cross(&fa) + er * (mm * p.dx);
+            out.m_ext_centre += (root + at).cross(&fa) + er * (mm * p.dx);
+        }
+    }
+    out
+}
+
+/// The rotor's momenta (every blade) and blade 1's, at the model's current time.
+fn rotor(m: &Model, span: &Span, mo: &Motion, keep: Keep) -> (Momenta, Momenta) {
+    let st = m.dynamic_state();
+    let nb = st.pairs.len();
+    let psi = OMEGA * m.time() + m.params().azimuth;
+    let mut all = Momenta::default();
+    let mut first = Momenta::default();
+    for (k, y) in st.pairs.iter().enumerate() {
+        let b = blade(
+            span,
+            y,
+            psi + TAU * k as f64 / nb as f64,
+            mo,
+            keep,
+        );
+        if k == 0 {
+            first = b;
+        }
+        all += b;
+    }
+    (all, first)
+}
+
+/// Fourth-order central difference of `f` over the nine samples k = −4..4 at spacing
+/// `H` (index k + 4): D₄(h) and D₄(2h).
+fn d4(f: &[V3; 9]) -> (V3, V3) {
+    let d1 = (-f[6] + f[5] * 8.0 - f[3] * 8.0 + f[2]) / (12.0 * H);
+    let d2 = (-f[8] + f[6] * 8.0 - f[2] * 8.0 + f[0]) / (24.0 * H);
+    (d1, d2)
+}
+
+/// The twelve Newton values (root force and moment on the triad e_r, e_t, n; hub force and
+/// moment in hub axes) from the nine snapshots of blade 1 and of the rotor, with D₄(h) and
+/// D₄(2h).
+fn newton(
+    b: &[Momenta; 9],
+    r: &[Momenta; 9],
+    psi: f64,
+    r0: f64,
+    mo: &Motion,
+) -> ([f64; 12], [f64; 12]) {
+    let (er, et, n) = triad(psi);
+    let w_frame = n * OMEGA + mo.wh;
+    let v_root = mo.vh + w_frame.cross(&(er * r0));
+    let pick = |s: &[Momenta; 9], f: fn(&Momenta) -> V3| -> [V3; 9] {
+        std::array::from_fn(|k| f(&s[k]))
+    };
+    let mut out = [[0.0; 12]; 2];
+    for (which, o) in out.iter_mut().enumerate() {
+        let take = |dv: (V3, V3)| if which == 0 { dv.0 } else { dv.1 };
+        let (b0, r0m) = (&b[4], &r[4]);
+        let pd = take(d4(&pick(b, |m| m.p)));
+        let hd = take(d4(&pick(b, |m| m.h_root)));
+        let f_root = b0.f_ext - (pd + mo.wh.cross(&b0.p));
+        let m_root = b0.m_ext_root - (hd + mo.wh.cross(&b0.h_root) + v_root.cross(&b0.p));
+        let pr = take(d4(&pick(r, |m| m.p)));
+        let hr = take(d4(&pick(r, |m| m.h_centre)));
+        let f_hub = r0m.f_ext - (pr + mo.wh.cross(&r0m.p));
+        let m_hub = r0m.m_ext_centre - (hr + mo.wh.cross(&r0m.h_centre) + mo.vh.cross(&r0m.p));
+        let on = |v: V3| [v.dot(&er), v.dot(&et), v.dot(&n)];
+        let vals = [
+            on(f_root),
+            on(m_root),
+            [f_hub.x, f_hub.y, f_hub.z],
+            [m_hub.x, m_hub.y, m_hub.z],
+        ];
+        for (k, v) in vals.iter().flatten().enumerate() {
+            o[k] = *v;
+        }
+    }
+    (out[0], out[1])
+}
+
+const NAMES: [&str; 12] = [
+    "root.force[1]",
+    "root.force[2]",
+    "root.force[3]",
+    "root.moment[1]",
+    "root.moment[2]",
+    "root.moment[3]",
+    "hub.force[1]",
+    "hub.force[2]",
+    "hub.force[3]",
+    "hub.moment[1]",
+    "hub.moment[2]",
+    "hub.moment[3]",
+];
+
+/// The run's figures per component.
+#[derive(Default, Debug)]
+struct Figures {
+    error: [f64; 12],
+    tolerance: [f64; 12],
+    /// The spread of the reference over the samples (the first-order content).
+    content: [f64; 12],
+}
+
+/// The model's outputs as the twelve values.
+fn model_values(m: &Model) -> [f64; 12] {
+    let o = m.outputs();
+    let b = &o.blade;
+    let mut v = [0.0; 12];
+    for (k, a) in [b.root_force, b.root_moment, b.hub_force, b.hub_moment]
+        .iter()
+        .enumerate()
+    {
+        v[3 * k..3 * k + 3].copy_from_slice(a);
+    }
+    v
+}
+
+/// Run `case` with `inputs` held for `samples` samples spaced `spacing` s (the first after
+/// `settle` s), and compare.
+fn run(case: &Case, inputs: Inputs, settle: f64, samples: usize, spacing: f64) -> Figures {
+    let p = params(case);
+    let mut m = Model::new(p.clone(), inputs, 0.0).expect("model");
+    let span = Span::new(&m);
+    let [ax, ay, az] = inputs.vec3(Input::HubAccelerationX);
+    let acc = V3::new(ax, ay, az);
+    let [wx, wy, wz] = inputs.vec3(Input::HubRateX);
+    let wh = V3::new(wx, wy, wz);
+    assert!(
+        wh.norm() == 0.0 || acc.norm() == 0.0,
+        "the test's hub translates or turns, not both"
+    );
+    let [gx, gy, gz] = inputs.vec3(Input::GravityX);
+    let [vx, vy, vz] = inputs.vec3(Input::HubVelocityX);
+    let air = case.aero.then(|| {
+        let vel = V3::new(vx, vy, vz);
+        // Glauert's uniform inflow of the gross weight with no climb (docs/model.md §8,
+        // "Inflow"): v_i² = (−V² + √(V⁴ + 4 v_h⁴))/2, v_h² = W/(2ρA_d).
+        let vh2 = p.gross_weight / (2.0 * p.rho * p.disk_area);
+        let v2 = vx * vx + vy * vy;
+        Air {
+            vel,
+            vi: (0.5 * (-v2 + (v2 * v2 + 4.0 * vh2 * vh2).sqrt())).sqrt()
+                + inputs[Input::InflowDelta],
+            pitch: p.pitch_base + inputs[Input::Collective],
+            cyc: (inputs[Input::CyclicCos], inputs[Input::CyclicSin]),
+            twist: p.flight.twist,
+            rho: p.rho,
+            a: p.lift_slope,
+            cd0: p.flight.drag_coefficient,
+            arm: p.moment_arm,
+        }
+    });
+    // The hub starts at rest (t = 0) and accelerates at a: V_h = a t.
+    let motion = |t: f64| Motion {
+        vh: acc * t,
+        wh,
+        g: V3::new(gx, gy, gz),
+        air,
+    };
+    let mass = MASS * LENGTH;
+    let s = MASS * LENGTH * LENGTH / 2.0;
+    let scale = OMEGA * OMEGA * (span.r0 * mass + s);
+    let floor = 1e-9 * scale;
+    let offs = [
+        Keep {
+            foreshortening: false,
+            ..ALL
+        },
+        Keep { arms: false, ..ALL },
+        Keep {
+            hub_rate_on_deflection: false,
+            ..ALL
+        },
+        Keep {
+            rotary: false,
+            ..ALL
+        },
+        Keep {
+            ext_at_deflection: false,
+            ..ALL
+        },
+    ];
+    let mut fig = Figures::default();
+    let (mut lo, mut hi) = ([f64::INFINITY; 12], [f64::NEG_INFINITY; 12]);
+    let (mut fd, mut piece, mut quad) = ([0.0f64; 12], [[0.0f64; 12]; 5], [0.0f64; 12]);
+    let mut errors = [0.0f64; 12];
+    let coarse = 1e-3;
+    let mut goto = |m: &mut Model, t: f64| {
+        while m.time() + coarse < t - 1e-12 {
+            m.step(coarse).expect("step");
+        }
+        if t - m.time() > 1e-12 {
+            m.step(t - m.time()).expect("step");
+        }
+    };
+    for j in 0..samples {
+        let tj = settle + j as f64 * spacing;
+        goto(&mut m, tj - 4.0 * H);
+        let mut snaps: Vec<[(Momenta, Momenta); 9]> =
+            vec![[(Momenta::default(), Momenta::default()); 9]; 1 + offs.len()];
+        let mut got = [0.0; 12];
+        for k in 0..9 {
+            if k > 0 {
+                m.step(H).expect("step");
+            }
+            let mo = motion(m.time());
+            for (v, keep) in std::iter::once(ALL).chain(offs).enumerate() {
+                snaps[v][k] = rotor(&m, &span, &mo, keep);
+            }
+            if k == 4 {
+                got = model_values(&m);
+                if let Some(air) = &air {
+                    // The model's three-point rule against the test's five-point one.
+                    let st = m.dynamic_state();
+                    let nb = st.pairs.len();
+                    let psi = OMEGA * m.time() + p.azimuth;
+                    let mut dh = [V3::zeros(); 2];
+                    for (kb, y) in st.pairs.iter().enumerate() {
+                        let pk = psi + TAU * kb as f64 / nb as f64;
+                        let a5 = air_integrals(&span.pts, y, pk, &mo, air, span.r0);
+                        let a3 = air_integrals(&span.pts3, y, pk, &mo, air, span.r0);
+                        let dlt: Vec<f64> = a5.iter().zip(&a3).map(|(a, b)| a - b).collect();
+                        let (er, et, n) = triad(pk);
+                        let f = n * dlt[0] + et * dlt[1];
+                        let mm = er * dlt[2] - et * dlt[3] + n * dlt[4];
+                        if kb == 0 {
+                            for c in 0..3 {
+                                quad[c] = quad[c].max([dlt[0], dlt[1], dlt[0]][c].abs());
+                            }
+                            quad[0] = 0.0;
+                            quad[1] = quad[1].max(dlt[1].abs());
+                            quad[2] = quad[2].max(dlt[0].abs());
+                            quad[3] = quad[3].max(dlt[2].abs());
+                            quad[4] = quad[4].max(dlt[3].abs());
+                            quad[5] = quad[5].max(dlt[4].abs());
+                        }
+                        dh[0] += f;
+                        dh[1] += mm + (er * span.r0).cross(&f);
+                    }
+                    for c in 0..3 {
+                        quad[6 + c] = quad[6 + c].max(dh[0][c].abs());
+                        quad[9 + c] = quad[9 + c].max(dh[1][c].abs());
+                    }
+                }
+            }
+        }
+        let mo = motion(tj);
+        let psi = OMEGA * tj + p.azimuth;
+        let split = |v: usize| {
+            let b: [Momenta; 9] = std::array::from_fn(|k| snaps[v][k].1);
+            let r: [Momenta; 9] = std::array::from_fn(|k| snaps[v][k].0);
+            newton(&b, &r, psi, span.r0, &mo)
+        };
+        let (exact, coarse2) = split(0);
+        for c in 0..12 {
+            errors[c] = errors[c].max((got[c] - exact[c]).abs());
+            fd[c] = fd[c].max((coarse2[c] - exact[c]).abs() / 15.0);
+            lo[c] = lo[c].min(exact[c]);
+            hi[c] = hi[c].max(exact[c]);
+        }
+        for (i, pc) in piece.iter_mut().enumerate() {
+            let (off, _) = split(i + 1);
+            for c in 0..12 {
+                pc[c] = pc[c].max((exact[c] - off[c]).abs());
+            }
+        }
+    }
+    for c in 0..12 {
+        let lever = if (3..6).contains(&c) || c >= 9 {
+            LENGTH + span.r0
+        } else {
+            1.0
+        };
+        let second: f64 = piece.iter().map(|pc| pc[c]).sum();
+        fig.tolerance[c] = 2.0 * (second + fd[c] + quad[c]) + floor * lever;
+        fig.error[c] = errors[c];
+        fig.content[c] = hi[c] - lo[c];
+        eprintln!(
+            "{}: {:<15} pieces {:9.2e} {:9.2e} {:9.2e} {:9.2e} {:9.2e}",
+            case.name, NAMES[c], piece[0][c], piece[1][c], piece[2][c], piece[3][c], piece[4][c]
+        );
+        eprintln!(
+            "{}: {:<15} error {:10.3e}  tolerance {:10.3e} (second order {:9.2e}, FD {:9.2e}, quadrature {:9.2e})  content {:10.3e}",
+            case.name, NAMES[c], errors[c], fig.tolerance[c], second, fd[c], quad[c], fig.content[c]
+        );
+    }
+    fig
+}
+
+fn check(case: &Case, fig: &Figures) {
+    for c in 0..12 {
+        assert!(
+            fig.error[c] <= fig.tolerance[c],
+            "{}: {} departs from Newton's law by {:e}, beyond the tolerance {:e} (content {:e})",
+            case.name,
+            NAMES[c],
+            fig.error[c],
+            fig.tolerance[c],
+            fig.content[c]
+        );
+    }
+}
+
+/// A near-rigid hinged blade, flapping and lagging from a disturbed start, on a hub that
+/// accelerates, under gravity, no air.
+#[test]
+fn rigid_hinged_blade_under_hub_acceleration() {
+    let case = Case {
+        name: "rigid hinged",
+        stiff: 1e4,
+        hinged: true,
+        e: 0.3,
+        blades: 1,
+        aero: false,
+        w_slope: 0.02,
+        v_slope: 0.01,
+        theta_slope: 0.0,
+    };
+    let mut inputs = Inputs::paper(0.0, 0.0, 0.0);
+    inputs[Input::HubAccelerationX] = 1.5;
+    inputs[Input::HubAccelerationY] = -0.8;
+    inputs[Input::HubAccelerationZ] = 0.6;
+    inputs[Input::GravityX] = 0.5;
+    inputs[Input::GravityY] = -0.3;
+    inputs[Input::GravityZ] = 9.81;
+    let fig = run(&case, inputs, 0.05, 8, 0.0377);
+    check(&case, &fig);
+}
