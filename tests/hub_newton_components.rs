@@ -199,7 +199,9 @@ impl Span {
         };
         let nodes = fe.mesh.nodes().to_vec();
         let rule = |g: &[(f64, f64)], a: f64, b: f64| -> Vec<Point> {
-            g.iter().map(|&(xi, wt)| point(a + xi * (b - a), wt * (b - a))).collect()
+            g.iter()
+                .map(|&(xi, wt)| point(a + xi * (b - a), wt * (b - a)))
+                .collect()
         };
         let (mut pts, mut pts3, mut elems, mut partial) = (vec![], vec![], vec![], vec![]);
         for e in 0..nodes.len() - 1 {
@@ -271,6 +273,7 @@ struct Motion {
     vh: V3,
     wh: V3,
     g: V3,
+    acc: V3,
     /// The air: the hub's airspeed, the uniform inflow (down), the pitch at the root
     /// (base + collective) and the cyclics, the twist; None under `aero.model = none`.
     air: Option<Air>,
@@ -293,6 +296,7 @@ struct Air {
 #[derive(Clone, Copy)]
 struct Keep {
     foreshortening: bool,
+    foreshortening_rate: bool,
     arms: bool,
     hub_rate_on_deflection: bool,
     rotary: bool,
@@ -301,6 +305,7 @@ struct Keep {
 
 const ALL: Keep = Keep {
     foreshortening: true,
+    foreshortening_rate: true,
     arms: true,
     hub_rate_on_deflection: true,
     rotary: true,
@@ -317,6 +322,20 @@ struct Momenta {
     f_ext: V3,
     m_ext_root: V3,
     m_ext_centre: V3,
+    /// ∫ m |d| dx (d the deflection with the foreshortening), ∫ m |u_a| dx and
+    /// ∫ m |u_a| (|v| + |w|) dx: the bounds' span integrals.
+    defl: f64,
+    dm: V3,
+    fore: f64,
+    fore_third: f64,
+    /// What the model is documented to leave out, model − exact (docs/model.md §8, "What is
+    /// left out"): the hub-motion loads act at the undeformed axis (so the hub rate's
+    /// acceleration of the deflection, 2ω_h × (Ωn × d) + ω_h × (ω_h × d), is missing, and the
+    /// hub's, gravity's and the air's loads have the lever arm x e_r, not x e_r + d): on the
+    /// force, the moment about the root and about the hub centre.
+    lo_f: V3,
+    lo_mr: V3,
+    lo_mc: V3,
 }
 
 impl std::ops::AddAssign for Momenta {
@@ -327,6 +346,13 @@ impl std::ops::AddAssign for Momenta {
         self.f_ext += o.f_ext;
         self.m_ext_root += o.m_ext_root;
         self.m_ext_centre += o.m_ext_centre;
+        self.defl += o.defl;
+        self.dm += o.dm;
+        self.fore += o.fore;
+        self.fore_third += o.fore_third;
+        self.lo_f += o.lo_f;
+        self.lo_mr += o.lo_mr;
+        self.lo_mc += o.lo_mc;
     }
 }
 
@@ -397,10 +423,11 @@ fn blade(span: &Span, y: &[(f64, f64)], psi: f64, mo: &Motion, keep: Keep) -> Mo
             ua += wh.0;
             uad += wh.1;
         }
-        let (ua, uad) = if keep.foreshortening {
-            (-0.5 * ua, -0.5 * uad)
+        let ua = if keep.foreshortening { -0.5 * ua } else { 0.0 };
+        let uad = if keep.foreshortening_rate {
+            -0.5 * uad
         } else {
-            (0.0, 0.0)
+            0.0
         };
         let d = er * ua + et * f.v + n * f.w;
         let dd = er * uad + et * f.vd + n * f.wd;
@@ -416,6 +443,18 @@ fn blade(span: &Span, y: &[(f64, f64)], psi: f64, mo: &Motion, keep: Keep) -> Mo
         let v = v_rigid + v1;
         let m = MASS * p.dx;
         out.p += v * m;
+        out.defl += m * d.norm();
+        out.dm += d * m;
+        out.fore += m * ua.abs();
+        out.fore_third += m * ua.abs() * (f.v.abs() + f.w.abs());
+        let spin = n * om;
+        let da = mo.wh.cross(&spin.cross(&d)) * 2.0 + mo.wh.cross(&mo.wh.cross(&d));
+        let p0 = root + rho0;
+        let a_field = mo.acc + mo.wh.cross(&spin.cross(&p0)) * 2.0 + mo.wh.cross(&mo.wh.cross(&p0));
+        let lever = d.cross(&(a_field - mo.g)) * m;
+        out.lo_f += da * m;
+        out.lo_mr += rho0.cross(&da) * m + lever;
+        out.lo_mc += p0.cross(&da) * m + lever;
         let arm_v = if keep.arms {
             (rho0 + d).cross(&v)
         } else {
@@ -456,82 +495,121 @@ fn blade(span: &Span, y: &[(f64, f64)], psi: f64, mo: &Motion, keep: Keep) -> Mo
             out.f_ext += fa;
             out.m_ext_root += at.cross(&fa) + er * (mm * p.dx);
             out.m_ext_centre += (root + at).cross(&fa) + er * (mm * p.dx);
+            out.lo_mr -= d.cross(&fa);
+            out.lo_mc -= d.cross(&fa);
         }
     }
     out
 }
 
-/// The rotor's momenta (every blade) and blade 1's, at the model's current time.
-fn rotor(m: &Model, span: &Span, mo: &Motion, keep: Keep) -> (Momenta, Momenta) {
+/// Every blade's momenta at the model's current time (blade k at ψ + 2π(k−1)/N), with their
+/// azimuths.
+fn rotor(m: &Model, span: &Span, mo: &Motion, keep: Keep) -> Vec<(f64, Momenta)> {
     let st = m.dynamic_state();
     let nb = st.pairs.len();
     let psi = OMEGA * m.time() + m.params().azimuth;
-    let mut all = Momenta::default();
-    let mut first = Momenta::default();
-    for (k, y) in st.pairs.iter().enumerate() {
-        let b = blade(
-            span,
-            y,
-            psi + TAU * k as f64 / nb as f64,
-            mo,
-            keep,
-        );
-        if k == 0 {
-            first = b;
-        }
-        all += b;
-    }
-    (all, first)
+    st.pairs
+        .iter()
+        .enumerate()
+        .map(|(k, y)| {
+            let pk = psi + TAU * k as f64 / nb as f64;
+            (pk, blade(span, y, pk, mo, keep))
+        })
+        .collect()
 }
 
 /// Fourth-order central difference of `f` over the nine samples k = −4..4 at spacing
-/// `H` (index k + 4): D₄(h) and D₄(2h).
+/// `H` (index k + 4): D₄(h) (error h⁴ f⁽⁵⁾/30) and D₄(2h) (sixteen times that).
 fn d4(f: &[V3; 9]) -> (V3, V3) {
     let d1 = (-f[6] + f[5] * 8.0 - f[3] * 8.0 + f[2]) / (12.0 * H);
     let d2 = (-f[8] + f[6] * 8.0 - f[2] * 8.0 + f[0]) / (24.0 * H);
     (d1, d2)
 }
 
-/// The twelve Newton values (root force and moment on the triad e_r, e_t, n; hub force and
-/// moment in hub axes) from the nine snapshots of blade 1 and of the rotor, with D₄(h) and
-/// D₄(2h).
+fn pick(s: &[Momenta; 9], f: fn(&Momenta) -> V3) -> [V3; 9] {
+    std::array::from_fn(|k| f(&s[k]))
+}
+
+/// A blade's root force and moment (on e_r, e_t, n at ψ) from its nine snapshots, by D₄(h)
+/// and by D₄(2h).
+fn newton_root(b: &[Momenta; 9], psi: f64, r0: f64, mo: &Motion) -> [[f64; 6]; 2] {
+    let (er, et, n) = triad(psi);
+    let v_root = mo.vh + (n * OMEGA + mo.wh).cross(&(er * r0));
+    let b0 = &b[4];
+    let (pd, hd) = (d4(&pick(b, |m| m.p)), d4(&pick(b, |m| m.h_root)));
+    let on = |v: V3| [v.dot(&er), v.dot(&et), v.dot(&n)];
+    let mut out = [[0.0; 6]; 2];
+    for (o, (p, h)) in out.iter_mut().zip([(pd.0, hd.0), (pd.1, hd.1)]) {
+        let f = b0.f_ext - (p + mo.wh.cross(&b0.p));
+        let m = b0.m_ext_root - (h + mo.wh.cross(&b0.h_root) + v_root.cross(&b0.p));
+        o[..3].copy_from_slice(&on(f));
+        o[3..].copy_from_slice(&on(m));
+    }
+    out
+}
+
+/// The hub force and moment (hub axes, about the hub centre) from the rotor's nine summed
+/// snapshots, by D₄(h) and by D₄(2h).
+fn newton_hub(r: &[Momenta; 9], mo: &Motion) -> [[f64; 6]; 2] {
+    let r0 = &r[4];
+    let (pd, hd) = (d4(&pick(r, |m| m.p)), d4(&pick(r, |m| m.h_centre)));
+    let mut out = [[0.0; 6]; 2];
+    for (o, (p, h)) in out.iter_mut().zip([(pd.0, hd.0), (pd.1, hd.1)]) {
+        let f = r0.f_ext - (p + mo.wh.cross(&r0.p));
+        let m = r0.m_ext_centre - (h + mo.wh.cross(&r0.h_centre) + mo.vh.cross(&r0.p));
+        o[..3].copy_from_slice(&[f.x, f.y, f.z]);
+        o[3..].copy_from_slice(&[m.x, m.y, m.z]);
+    }
+    out
+}
+
+/// The twelve Newton values (blade 1's root force and moment, the hub force and moment) from
+/// the nine snapshots of every blade: by D₄(h), by D₄(2h), and each blade's radial root force
+/// by D₄(h).
 fn newton(
-    b: &[Momenta; 9],
-    r: &[Momenta; 9],
-    psi: f64,
+    snaps: &[Vec<(f64, Momenta)>; 9],
     r0: f64,
     mo: &Motion,
-) -> ([f64; 12], [f64; 12]) {
-    let (er, et, n) = triad(psi);
-    let w_frame = n * OMEGA + mo.wh;
-    let v_root = mo.vh + w_frame.cross(&(er * r0));
-    let pick = |s: &[Momenta; 9], f: fn(&Momenta) -> V3| -> [V3; 9] {
-        std::array::from_fn(|k| f(&s[k]))
-    };
-    let mut out = [[0.0; 12]; 2];
-    for (which, o) in out.iter_mut().enumerate() {
-        let take = |dv: (V3, V3)| if which == 0 { dv.0 } else { dv.1 };
-        let (b0, r0m) = (&b[4], &r[4]);
-        let pd = take(d4(&pick(b, |m| m.p)));
-        let hd = take(d4(&pick(b, |m| m.h_root)));
-        let f_root = b0.f_ext - (pd + mo.wh.cross(&b0.p));
-        let m_root = b0.m_ext_root - (hd + mo.wh.cross(&b0.h_root) + v_root.cross(&b0.p));
-        let pr = take(d4(&pick(r, |m| m.p)));
-        let hr = take(d4(&pick(r, |m| m.h_centre)));
-        let f_hub = r0m.f_ext - (pr + mo.wh.cross(&r0m.p));
-        let m_hub = r0m.m_ext_centre - (hr + mo.wh.cross(&r0m.h_centre) + mo.vh.cross(&r0m.p));
-        let on = |v: V3| [v.dot(&er), v.dot(&et), v.dot(&n)];
-        let vals = [
-            on(f_root),
-            on(m_root),
-            [f_hub.x, f_hub.y, f_hub.z],
-            [m_hub.x, m_hub.y, m_hub.z],
-        ];
-        for (k, v) in vals.iter().flatten().enumerate() {
-            o[k] = *v;
+) -> ([f64; 12], [f64; 12], Vec<f64>) {
+    let nb = snaps[0].len();
+    let mut total = [Momenta::default(); 9];
+    let mut radial = Vec::new();
+    let mut root = [[0.0; 6]; 2];
+    for kb in 0..nb {
+        let b: [Momenta; 9] = std::array::from_fn(|k| snaps[k][kb].1);
+        let v = newton_root(&b, snaps[4][kb].0, r0, mo);
+        radial.push(v[0][0]);
+        if kb == 0 {
+            root = v;
+        }
+        for k in 0..9 {
+            total[k] += b[k];
         }
     }
-    (out[0], out[1])
+    let hub = newton_hub(&total, mo);
+    let join = |a: [f64; 6], b: [f64; 6]| -> [f64; 12] {
+        std::array::from_fn(|k| if k < 6 { a[k] } else { b[k - 6] })
+    };
+    (join(root[0], hub[0]), join(root[1], hub[1]), radial)
+}
+
+/// What the model leaves out by its documented approximations ([`Momenta::lo_f`]), model −
+/// exact, in the twelve values' layout, from the snapshot at the sample time.
+fn left_out(snap: &[(f64, Momenta)]) -> [f64; 12] {
+    let (er, et, n) = triad(snap[0].0);
+    let b = &snap[0].1;
+    let on = |v: V3| [v.dot(&er), v.dot(&et), v.dot(&n)];
+    let (mut f, mut m) = (V3::zeros(), V3::zeros());
+    for (_, x) in snap {
+        f += x.lo_f;
+        m += x.lo_mc;
+    }
+    let mut out = [0.0; 12];
+    out[..3].copy_from_slice(&on(b.lo_f));
+    out[3..6].copy_from_slice(&on(b.lo_mr));
+    out[6..9].copy_from_slice(&[f.x, f.y, f.z]);
+    out[9..].copy_from_slice(&[m.x, m.y, m.z]);
+    out
 }
 
 const NAMES: [&str; 12] = [
@@ -556,6 +634,10 @@ struct Figures {
     tolerance: [f64; 12],
     /// The spread of the reference over the samples (the first-order content).
     content: [f64; 12],
+    /// The radial root force against the reference without the foreshortening (all the
+    /// model leaves out of it when the hub does not turn), and its tolerance.
+    radial_error: f64,
+    radial_tolerance: f64,
 }
 
 /// The model's outputs as the twelve values.
@@ -611,6 +693,7 @@ fn run(case: &Case, inputs: Inputs, settle: f64, samples: usize, spacing: f64) -
     let motion = |t: f64| Motion {
         vh: acc * t,
         wh,
+        acc,
         g: V3::new(gx, gy, gz),
         air,
     };
@@ -623,26 +706,30 @@ fn run(case: &Case, inputs: Inputs, settle: f64, samples: usize, spacing: f64) -
             foreshortening: false,
             ..ALL
         },
-        Keep { arms: false, ..ALL },
         Keep {
-            hub_rate_on_deflection: false,
+            foreshortening_rate: false,
             ..ALL
         },
+        Keep { arms: false, ..ALL },
         Keep {
             rotary: false,
             ..ALL
         },
         Keep {
-            ext_at_deflection: false,
+            foreshortening: false,
+            foreshortening_rate: false,
             ..ALL
         },
     ];
     let mut fig = Figures::default();
     let (mut lo, mut hi) = ([f64::INFINITY; 12], [f64::NEG_INFINITY; 12]);
     let (mut fd, mut piece, mut quad) = ([0.0f64; 12], [[0.0f64; 12]; 5], [0.0f64; 12]);
-    let mut errors = [0.0f64; 12];
+    // Σ_k of blade k's radial foreshortening part: what it may put into the hub force.
+    let mut field = [0.0f64; 12];
+    let mut left = [0.0f64; 12];
+    let mut hub_radial = [0.0f64; 2];
     let coarse = 1e-3;
-    let mut goto = |m: &mut Model, t: f64| {
+    let goto = |m: &mut Model, t: f64| {
         while m.time() + coarse < t - 1e-12 {
             m.step(coarse).expect("step");
         }
@@ -650,101 +737,168 @@ fn run(case: &Case, inputs: Inputs, settle: f64, samples: usize, spacing: f64) -
             m.step(t - m.time()).expect("step");
         }
     };
+    let variants: Vec<Keep> = std::iter::once(ALL).chain(offs).collect();
     for j in 0..samples {
         let tj = settle + j as f64 * spacing;
         goto(&mut m, tj - 4.0 * H);
-        let mut snaps: Vec<[(Momenta, Momenta); 9]> =
-            vec![[(Momenta::default(), Momenta::default()); 9]; 1 + offs.len()];
+        let mut snaps: Vec<[Vec<(f64, Momenta)>; 9]> = (0..variants.len())
+            .map(|_| std::array::from_fn(|_| Vec::new()))
+            .collect();
         let mut got = [0.0; 12];
         for k in 0..9 {
             if k > 0 {
                 m.step(H).expect("step");
             }
             let mo = motion(m.time());
-            for (v, keep) in std::iter::once(ALL).chain(offs).enumerate() {
-                snaps[v][k] = rotor(&m, &span, &mo, keep);
+            for (v, keep) in variants.iter().enumerate() {
+                snaps[v][k] = rotor(&m, &span, &mo, *keep);
             }
             if k == 4 {
                 got = model_values(&m);
                 if let Some(air) = &air {
-                    // The model's three-point rule against the test's five-point one.
-                    let st = m.dynamic_state();
-                    let nb = st.pairs.len();
-                    let psi = OMEGA * m.time() + p.azimuth;
-                    let mut dh = [V3::zeros(); 2];
-                    for (kb, y) in st.pairs.iter().enumerate() {
-                        let pk = psi + TAU * kb as f64 / nb as f64;
-                        let a5 = air_integrals(&span.pts, y, pk, &mo, air, span.r0);
-                        let a3 = air_integrals(&span.pts3, y, pk, &mo, air, span.r0);
-                        let dlt: Vec<f64> = a5.iter().zip(&a3).map(|(a, b)| a - b).collect();
-                        let (er, et, n) = triad(pk);
-                        let f = n * dlt[0] + et * dlt[1];
-                        let mm = er * dlt[2] - et * dlt[3] + n * dlt[4];
-                        if kb == 0 {
-                            for c in 0..3 {
-                                quad[c] = quad[c].max([dlt[0], dlt[1], dlt[0]][c].abs());
-                            }
-                            quad[0] = 0.0;
-                            quad[1] = quad[1].max(dlt[1].abs());
-                            quad[2] = quad[2].max(dlt[0].abs());
-                            quad[3] = quad[3].max(dlt[2].abs());
-                            quad[4] = quad[4].max(dlt[3].abs());
-                            quad[5] = quad[5].max(dlt[4].abs());
-                        }
-                        dh[0] += f;
-                        dh[1] += mm + (er * span.r0).cross(&f);
-                    }
-                    for c in 0..3 {
-                        quad[6 + c] = quad[6 + c].max(dh[0][c].abs());
-                        quad[9 + c] = quad[9 + c].max(dh[1][c].abs());
-                    }
+                    air_quadrature(&m, &span, &mo, air, &mut quad);
                 }
             }
         }
         let mo = motion(tj);
-        let psi = OMEGA * tj + p.azimuth;
-        let split = |v: usize| {
-            let b: [Momenta; 9] = std::array::from_fn(|k| snaps[v][k].1);
-            let r: [Momenta; 9] = std::array::from_fn(|k| snaps[v][k].0);
-            newton(&b, &r, psi, span.r0, &mo)
-        };
-        let (exact, coarse2) = split(0);
+        let (exact, coarse2, radial) = newton(&snaps[0], span.r0, &mo);
+        let delta = left_out(&snaps[0][4]);
+        // The moment's parts no switch isolates: the hub's acceleration at the deflection,
+        // and the foreshortening in the lever arm of the uniform field, of the hub rate's
+        // loads and (third order) of the blade's own Ω² loads.
+        // The foreshortening in the lever arm of the blade's own Ω² loads (third order).
+        let mut total = Momenta::default();
+        for (_, b) in &snaps[0][4] {
+            total += *b;
+        }
+        for c in 3..6 {
+            field[c] = field[c].max(2.0 * OMEGA * OMEGA * snaps[0][4][0].1.fore_third);
+            field[c + 6] = field[c + 6].max(2.0 * OMEGA * OMEGA * total.fore_third);
+        }
         for c in 0..12 {
-            errors[c] = errors[c].max((got[c] - exact[c]).abs());
+            fig.error[c] = fig.error[c].max((got[c] - exact[c] - delta[c]).abs());
+            left[c] = left[c].max(delta[c].abs());
             fd[c] = fd[c].max((coarse2[c] - exact[c]).abs() / 15.0);
             lo[c] = lo[c].min(exact[c]);
             hi[c] = hi[c].max(exact[c]);
         }
         for (i, pc) in piece.iter_mut().enumerate() {
-            let (off, _) = split(i + 1);
+            let (off, _, off_radial) = newton(&snaps[i + 1], span.r0, &mo);
+            if i == 4 {
+                let lin = left_out(&snaps[i + 1][4]);
+                fig.radial_error = fig.radial_error.max((got[0] - off[0] - lin[0]).abs());
+                // Σ_k of blade k's radial foreshortening part along its e_r: what the hub
+                // force may miss of it.
+                let mut v = V3::zeros();
+                for (kb, (r_exact, r_lin)) in radial.iter().zip(&off_radial).enumerate() {
+                    v += triad(snaps[0][4][kb].0).0 * (r_exact - r_lin);
+                }
+                hub_radial[0] = hub_radial[0].max(v.x.abs());
+                hub_radial[1] = hub_radial[1].max(v.y.abs());
+            }
             for c in 0..12 {
                 pc[c] = pc[c].max((exact[c] - off[c]).abs());
             }
         }
     }
+    // What the model may leave out, per component (module documentation): the pieces
+    // [foreshortening, arms, hub rate on the deflection, rotary inertia, external loads at the
+    // deflection]. The in-plane and normal accelerations of a point of the blade turning at Ω,
+    // a·e_t = v̈ − Ω²v + 2Ω u̇_a and a·n = ẅ, are linear but for the foreshortening's Coriolis
+    // term, which the model keeps ([`rotorblade::flight`]'s gyroscopic loads); the radial one,
+    // a·e_r = ü_a − 2Ωv̇ − Ω²(r₀ + x + u_a), has the foreshortening's ü_a − Ω²u_a, which it
+    // leaves out; a uniform field (the hub's acceleration, gravity) loads the forces the same
+    // wherever the mass sits; the hub rate acting on the deflection is left out everywhere. The
+    // moments take every piece.
     for c in 0..12 {
+        let pieces: &[usize] = match c {
+            0 => &[0, 1],
+            1 | 2 | 6 | 7 | 8 => &[],
+            _ => &[2, 3],
+        };
+        let mut second: f64 = pieces.iter().map(|&i| piece[i][c]).sum();
+        second += field[c];
+        if c == 6 || c == 7 {
+            second += hub_radial[c - 6];
+        }
         let lever = if (3..6).contains(&c) || c >= 9 {
             LENGTH + span.r0
         } else {
             1.0
         };
-        let second: f64 = piece.iter().map(|pc| pc[c]).sum();
         fig.tolerance[c] = 2.0 * (second + fd[c] + quad[c]) + floor * lever;
-        fig.error[c] = errors[c];
         fig.content[c] = hi[c] - lo[c];
+        if c == 0 {
+            fig.radial_tolerance = 2.0 * fd[0] + floor;
+            eprintln!(
+                "{}: radial without the foreshortening: error {:10.3e}  tolerance {:10.3e}",
+                case.name, fig.radial_error, fig.radial_tolerance
+            );
+        }
         eprintln!(
-            "{}: {:<15} pieces {:9.2e} {:9.2e} {:9.2e} {:9.2e} {:9.2e}",
-            case.name, NAMES[c], piece[0][c], piece[1][c], piece[2][c], piece[3][c], piece[4][c]
+            "{}: {:<15} pieces {:9.2e} {:9.2e} {:9.2e} {:9.2e} {:9.2e} left out {:9.2e}",
+            case.name,
+            NAMES[c],
+            piece[0][c],
+            piece[1][c],
+            piece[2][c],
+            piece[3][c],
+            piece[4][c],
+            left[c]
         );
         eprintln!(
             "{}: {:<15} error {:10.3e}  tolerance {:10.3e} (second order {:9.2e}, FD {:9.2e}, quadrature {:9.2e})  content {:10.3e}",
-            case.name, NAMES[c], errors[c], fig.tolerance[c], second, fd[c], quad[c], fig.content[c]
+            case.name,
+            NAMES[c],
+            fig.error[c],
+            fig.tolerance[c],
+            second,
+            fd[c],
+            quad[c],
+            fig.content[c]
         );
     }
     fig
 }
 
+/// The model's three-point rule for the air against the test's five-point one, per component
+/// (blade 1's root loads, the rotor's hub loads), into `quad` (largest so far).
+fn air_quadrature(m: &Model, span: &Span, mo: &Motion, air: &Air, quad: &mut [f64; 12]) {
+    let st = m.dynamic_state();
+    let nb = st.pairs.len();
+    let psi = OMEGA * m.time() + m.params().azimuth;
+    let (mut f_hub, mut m_hub) = (V3::zeros(), V3::zeros());
+    for (kb, y) in st.pairs.iter().enumerate() {
+        let pk = psi + TAU * kb as f64 / nb as f64;
+        let a5 = air_integrals(&span.pts, y, pk, mo, air, span.r0);
+        let a3 = air_integrals(&span.pts3, y, pk, mo, air, span.r0);
+        let d: Vec<f64> = a5.iter().zip(&a3).map(|(a, b)| a - b).collect();
+        let (er, et, n) = triad(pk);
+        // On the blade: F_n n + F_t e_t, the moment M e_r + x e_r × (F_n n + F_t e_t).
+        let f = n * d[0] + et * d[1];
+        let mm = er * d[2] - et * d[3] + n * d[4];
+        if kb == 0 {
+            for (c, v) in [0.0, d[1], d[0], d[2], -d[3], d[4]].iter().enumerate() {
+                quad[c] = quad[c].max(v.abs());
+            }
+        }
+        f_hub += f;
+        m_hub += mm + (er * span.r0).cross(&f);
+    }
+    for c in 0..3 {
+        quad[6 + c] = quad[6 + c].max(f_hub[c].abs());
+        quad[9 + c] = quad[9 + c].max(m_hub[c].abs());
+    }
+}
+
 fn check(case: &Case, fig: &Figures) {
+    assert!(
+        fig.radial_error <= fig.radial_tolerance,
+        "{}: the radial root force departs from Newton's law without the foreshortening by {:e}, beyond {:e}",
+        case.name,
+        fig.radial_error,
+        fig.radial_tolerance
+    );
     for c in 0..12 {
         assert!(
             fig.error[c] <= fig.tolerance[c],
@@ -769,8 +923,8 @@ fn rigid_hinged_blade_under_hub_acceleration() {
         e: 0.3,
         blades: 1,
         aero: false,
-        w_slope: 0.02,
-        v_slope: 0.01,
+        w_slope: 0.01,
+        v_slope: 0.005,
         theta_slope: 0.0,
     };
     let mut inputs = Inputs::paper(0.0, 0.0, 0.0);
@@ -779,6 +933,55 @@ fn rigid_hinged_blade_under_hub_acceleration() {
     inputs[Input::HubAccelerationZ] = 0.6;
     inputs[Input::GravityX] = 0.5;
     inputs[Input::GravityY] = -0.3;
+    inputs[Input::GravityZ] = 9.81;
+    let fig = run(&case, inputs, 0.05, 8, 0.0377);
+    check(&case, &fig);
+}
+
+/// An elastic cantilevered blade (Bo 105-like stiffness), flapping, lagging and twisting from
+/// a disturbed start, on a hub turning steadily (roll, pitch and yaw rates), no air.
+#[test]
+fn elastic_clamped_blade_on_a_turning_hub() {
+    let case = Case {
+        name: "elastic clamped",
+        stiff: 1.0,
+        hinged: false,
+        e: 0.3,
+        blades: 1,
+        aero: false,
+        w_slope: 0.01,
+        v_slope: 0.004,
+        theta_slope: 0.003,
+    };
+    let mut inputs = Inputs::paper(0.0, 0.0, 0.0);
+    inputs[Input::HubRateX] = 0.05;
+    inputs[Input::HubRateY] = -0.03;
+    inputs[Input::HubRateZ] = 0.02;
+    let fig = run(&case, inputs, 0.05, 8, 0.0377);
+    check(&case, &fig);
+}
+
+/// A rotor of three elastic hinged blades, each flapping, lagging and twisting, on a hub that
+/// accelerates, under gravity, no air: the hub loads against the rotor's total momentum.
+#[test]
+fn three_elastic_hinged_blades_under_hub_acceleration() {
+    let case = Case {
+        name: "3 elastic hinged",
+        stiff: 1.0,
+        hinged: true,
+        e: 0.3,
+        blades: 3,
+        aero: false,
+        w_slope: 0.01,
+        v_slope: 0.005,
+        theta_slope: 0.002,
+    };
+    let mut inputs = Inputs::paper(0.0, 0.0, 0.0);
+    inputs[Input::HubAccelerationX] = -1.2;
+    inputs[Input::HubAccelerationY] = 0.9;
+    inputs[Input::HubAccelerationZ] = -0.5;
+    inputs[Input::GravityX] = -0.4;
+    inputs[Input::GravityY] = 0.2;
     inputs[Input::GravityZ] = 9.81;
     let fig = run(&case, inputs, 0.05, 8, 0.0377);
     check(&case, &fig);
