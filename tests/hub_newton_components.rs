@@ -107,7 +107,7 @@ fn params(c: &Case) -> Parameters {
         length: LENGTH,
         root_offset: c.e,
         omega: OMEGA,
-        pitch_base: if c.aero { 0.12 } else { 0.0 },
+        pitch_base: if c.aero { 0.1 } else { 0.0 },
         damping_ratio: 0.02,
         elements: 8,
         modes: 8,
@@ -138,9 +138,11 @@ fn params(c: &Case) -> Parameters {
     if c.aero {
         f.inflow = InflowKind::Uniform;
         f.drag_coefficient = 0.01;
-        f.twist = -0.14;
+        f.twist = -0.05;
     }
-    f.tolerance = 1e-12;
+    // Tight, so that the stepping's own error stays below the floor of the comparison (the
+    // air's reverse flow needs a looser one to be met at all).
+    f.tolerance = if c.aero { 1e-9 } else { 1e-12 };
     p
 }
 
@@ -638,6 +640,9 @@ struct Figures {
     /// model leaves out of it when the hub does not turn), and its tolerance.
     radial_error: f64,
     radial_tolerance: f64,
+    /// The torque against the reference with every second-order part off, and its tolerance.
+    torque_error: f64,
+    torque_tolerance: f64,
 }
 
 /// The model's outputs as the twelve values.
@@ -720,13 +725,21 @@ fn run(case: &Case, inputs: Inputs, settle: f64, samples: usize, spacing: f64) -
             foreshortening_rate: false,
             ..ALL
         },
+        Keep {
+            foreshortening: false,
+            foreshortening_rate: false,
+            arms: false,
+            rotary: false,
+            ..ALL
+        },
     ];
     let mut fig = Figures::default();
     let (mut lo, mut hi) = ([f64::INFINITY; 12], [f64::NEG_INFINITY; 12]);
-    let (mut fd, mut piece, mut quad) = ([0.0f64; 12], [[0.0f64; 12]; 5], [0.0f64; 12]);
+    let (mut fd, mut piece, mut quad) = ([0.0f64; 12], [[0.0f64; 12]; 6], [0.0f64; 12]);
     // Σ_k of blade k's radial foreshortening part: what it may put into the hub force.
     let mut field = [0.0f64; 12];
     let mut left = [0.0f64; 12];
+    let mut torque_third = 0.0f64;
     let mut hub_radial = [0.0f64; 2];
     let coarse = 1e-3;
     let goto = |m: &mut Model, t: f64| {
@@ -745,6 +758,8 @@ fn run(case: &Case, inputs: Inputs, settle: f64, samples: usize, spacing: f64) -
             .map(|_| std::array::from_fn(|_| Vec::new()))
             .collect();
         let mut got = [0.0; 12];
+        let mut rule = [0.0; 12];
+
         for k in 0..9 {
             if k > 0 {
                 m.step(H).expect("step");
@@ -756,13 +771,19 @@ fn run(case: &Case, inputs: Inputs, settle: f64, samples: usize, spacing: f64) -
             if k == 4 {
                 got = model_values(&m);
                 if let Some(air) = &air {
-                    air_quadrature(&m, &span, &mo, air, &mut quad);
+                    rule = air_quadrature(&m, &span, &mo, air);
                 }
             }
         }
         let mo = motion(tj);
         let (exact, coarse2, radial) = newton(&snaps[0], span.r0, &mo);
-        let delta = left_out(&snaps[0][4]);
+        // The model's documented approximations, model − exact: what it leaves out, and its
+        // three-point rule for the air (docs/model.md §8) against the test's five-point one.
+        let mut delta = left_out(&snaps[0][4]);
+        for c in 0..12 {
+            delta[c] += rule[c];
+            quad[c] = quad[c].max(rule[c].abs());
+        }
         // The moment's parts no switch isolates: the hub's acceleration at the deflection,
         // and the foreshortening in the lever arm of the uniform field, of the hub rate's
         // loads and (third order) of the blade's own Ω² loads.
@@ -782,11 +803,13 @@ fn run(case: &Case, inputs: Inputs, settle: f64, samples: usize, spacing: f64) -
             lo[c] = lo[c].min(exact[c]);
             hi[c] = hi[c].max(exact[c]);
         }
+        let mut offs_v = Vec::new();
         for (i, pc) in piece.iter_mut().enumerate() {
             let (off, _, off_radial) = newton(&snaps[i + 1], span.r0, &mo);
+            offs_v.push(off);
             if i == 4 {
-                let lin = left_out(&snaps[i + 1][4]);
-                fig.radial_error = fig.radial_error.max((got[0] - off[0] - lin[0]).abs());
+                let lin = left_out(&snaps[i + 1][4])[0] + rule[0];
+                fig.radial_error = fig.radial_error.max((got[0] - off[0] - lin).abs());
                 // Σ_k of blade k's radial foreshortening part along its e_r: what the hub
                 // force may miss of it.
                 let mut v = V3::zeros();
@@ -800,7 +823,20 @@ fn run(case: &Case, inputs: Inputs, settle: f64, samples: usize, spacing: f64) -
                 pc[c] = pc[c].max((exact[c] - off[c]).abs());
             }
         }
+        // The torque: the model's is linear in the motion (∫ M − ∫ I_p θ̈ for this section,
+        // no centre-of-mass offset and ΔI = 0), so against the reference with every
+        // second-order part off, and the interaction of the parts (third order) as its
+        // tolerance.
+        let all_off = offs_v[5][3] + left_out(&snaps[6][4])[3] + rule[3];
+        let summed = offs_v[4][3] + offs_v[2][3] + offs_v[3][3] - 2.0 * exact[3] + delta[3];
+        fig.torque_error = fig.torque_error.max((got[3] - all_off).abs());
+        torque_third = torque_third.max((all_off - summed).abs());
     }
+    fig.torque_tolerance = 2.0 * (torque_third + fd[3]) + floor * (LENGTH + span.r0);
+    eprintln!(
+        "{}: the torque against the linear reference: error {:10.3e}  tolerance {:10.3e}",
+        case.name, fig.torque_error, fig.torque_tolerance
+    );
     // What the model may leave out, per component (module documentation): the pieces
     // [foreshortening, arms, hub rate on the deflection, rotary inertia, external loads at the
     // deflection]. The in-plane and normal accelerations of a point of the blade turning at Ω,
@@ -826,7 +862,7 @@ fn run(case: &Case, inputs: Inputs, settle: f64, samples: usize, spacing: f64) -
         } else {
             1.0
         };
-        fig.tolerance[c] = 2.0 * (second + fd[c] + quad[c]) + floor * lever;
+        fig.tolerance[c] = 2.0 * (second + fd[c]) + floor * lever;
         fig.content[c] = hi[c] - lo[c];
         if c == 0 {
             fig.radial_tolerance = 2.0 * fd[0] + floor;
@@ -861,9 +897,10 @@ fn run(case: &Case, inputs: Inputs, settle: f64, samples: usize, spacing: f64) -
     fig
 }
 
-/// The model's three-point rule for the air against the test's five-point one, per component
-/// (blade 1's root loads, the rotor's hub loads), into `quad` (largest so far).
-fn air_quadrature(m: &Model, span: &Span, mo: &Motion, air: &Air, quad: &mut [f64; 12]) {
+/// The model's three-point rule for the air less the test's five-point one, per component
+/// (blade 1's root loads, the rotor's hub loads).
+fn air_quadrature(m: &Model, span: &Span, mo: &Motion, air: &Air) -> [f64; 12] {
+    let mut rule = [0.0; 12];
     let st = m.dynamic_state();
     let nb = st.pairs.len();
     let psi = OMEGA * m.time() + m.params().azimuth;
@@ -872,26 +909,32 @@ fn air_quadrature(m: &Model, span: &Span, mo: &Motion, air: &Air, quad: &mut [f6
         let pk = psi + TAU * kb as f64 / nb as f64;
         let a5 = air_integrals(&span.pts, y, pk, mo, air, span.r0);
         let a3 = air_integrals(&span.pts3, y, pk, mo, air, span.r0);
-        let d: Vec<f64> = a5.iter().zip(&a3).map(|(a, b)| a - b).collect();
+        let d: Vec<f64> = a3.iter().zip(&a5).map(|(a, b)| a - b).collect();
         let (er, et, n) = triad(pk);
         // On the blade: F_n n + F_t e_t, the moment M e_r + x e_r × (F_n n + F_t e_t).
         let f = n * d[0] + et * d[1];
         let mm = er * d[2] - et * d[3] + n * d[4];
         if kb == 0 {
-            for (c, v) in [0.0, d[1], d[0], d[2], -d[3], d[4]].iter().enumerate() {
-                quad[c] = quad[c].max(v.abs());
-            }
+            rule[..6].copy_from_slice(&[0.0, d[1], d[0], d[2], -d[3], d[4]]);
         }
         f_hub += f;
         m_hub += mm + (er * span.r0).cross(&f);
     }
     for c in 0..3 {
-        quad[6 + c] = quad[6 + c].max(f_hub[c].abs());
-        quad[9 + c] = quad[9 + c].max(m_hub[c].abs());
+        rule[6 + c] = f_hub[c];
+        rule[9 + c] = m_hub[c];
     }
+    rule
 }
 
 fn check(case: &Case, fig: &Figures) {
+    assert!(
+        fig.torque_error <= fig.torque_tolerance,
+        "{}: the root torque departs from the linear Newton reference by {:e}, beyond {:e}",
+        case.name,
+        fig.torque_error,
+        fig.torque_tolerance
+    );
     assert!(
         fig.radial_error <= fig.radial_tolerance,
         "{}: the radial root force departs from Newton's law without the foreshortening by {:e}, beyond {:e}",
@@ -951,7 +994,7 @@ fn elastic_clamped_blade_on_a_turning_hub() {
         aero: false,
         w_slope: 0.01,
         v_slope: 0.004,
-        theta_slope: 0.003,
+        theta_slope: 0.02,
     };
     let mut inputs = Inputs::paper(0.0, 0.0, 0.0);
     inputs[Input::HubRateX] = 0.05;
@@ -974,7 +1017,7 @@ fn three_elastic_hinged_blades_under_hub_acceleration() {
         aero: false,
         w_slope: 0.01,
         v_slope: 0.005,
-        theta_slope: 0.002,
+        theta_slope: 0.02,
     };
     let mut inputs = Inputs::paper(0.0, 0.0, 0.0);
     inputs[Input::HubAccelerationX] = -1.2;
@@ -983,6 +1026,48 @@ fn three_elastic_hinged_blades_under_hub_acceleration() {
     inputs[Input::GravityX] = -0.4;
     inputs[Input::GravityY] = 0.2;
     inputs[Input::GravityZ] = 9.81;
+    let fig = run(&case, inputs, 0.05, 8, 0.0377);
+    check(&case, &fig);
+}
+
+/// The air's cases: an elastic hinged blade with linear lift, drag and the pitching moment of
+/// Eq. 22, the gross weight's uniform inflow, flapping, lagging and twisting from a disturbed
+/// start.
+fn air_case(name: &'static str) -> Case {
+    Case {
+        name,
+        stiff: 1.0,
+        hinged: true,
+        e: 0.3,
+        blades: 1,
+        aero: true,
+        w_slope: 0.01,
+        v_slope: 0.005,
+        theta_slope: 0.02,
+    }
+}
+
+/// In hover: the root loads are the strips' loads less the rate of change of the momentum.
+#[test]
+fn hover_root_loads_are_the_air_less_the_momentum_rate() {
+    let case = air_case("hover");
+    // The gross weight's inflow (11.5 m/s, a rotor's) less 8 m/s: a single blade's lift,
+    // moderate coning.
+    let fig = run(&case, Inputs::paper(0.0, 0.0, -8.0), 0.05, 8, 0.0377);
+    check(&case, &fig);
+}
+
+/// In forward flight at μ = 0.2 with cyclic pitch (reverse flow inboard on the retreating
+/// side): the same.
+#[test]
+fn forward_flight_root_loads_are_the_air_less_the_momentum_rate() {
+    let case = air_case("mu = 0.2");
+    let mut inputs = Inputs::paper(0.0, 0.0, 0.0);
+    // The gross weight's inflow at μ = 0.2 (3.4 m/s) plus 5 m/s: moderate coning.
+    inputs[Input::InflowDelta] = 5.0;
+    inputs[Input::HubVelocityX] = 0.2 * OMEGA * (0.3 + LENGTH);
+    inputs[Input::CyclicCos] = 0.02;
+    inputs[Input::CyclicSin] = -0.06;
     let fig = run(&case, inputs, 0.05, 8, 0.0377);
     check(&case, &fig);
 }
