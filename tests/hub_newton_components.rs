@@ -927,32 +927,35 @@ fn air_quadrature(m: &Model, span: &Span, mo: &Motion, air: &Air) -> [f64; 12] {
     rule
 }
 
+/// Every comparison of the run; all failures are reported together.
 fn check(case: &Case, fig: &Figures) {
-    assert!(
-        fig.torque_error <= fig.torque_tolerance,
-        "{}: the root torque departs from the linear Newton reference by {:e}, beyond {:e}",
-        case.name,
-        fig.torque_error,
-        fig.torque_tolerance
-    );
-    assert!(
-        fig.radial_error <= fig.radial_tolerance,
-        "{}: the radial root force departs from Newton's law without the foreshortening by {:e}, beyond {:e}",
-        case.name,
-        fig.radial_error,
-        fig.radial_tolerance
-    );
-    for c in 0..12 {
-        assert!(
-            fig.error[c] <= fig.tolerance[c],
-            "{}: {} departs from Newton's law by {:e}, beyond the tolerance {:e} (content {:e})",
-            case.name,
-            NAMES[c],
-            fig.error[c],
-            fig.tolerance[c],
-            fig.content[c]
-        );
+    let mut failed = Vec::new();
+    if fig.torque_error > fig.torque_tolerance {
+        failed.push(format!(
+            "root.moment[1] against the linear reference: {:e} beyond {:e}",
+            fig.torque_error, fig.torque_tolerance
+        ));
     }
+    if fig.radial_error > fig.radial_tolerance {
+        failed.push(format!(
+            "root.force[1] without the foreshortening: {:e} beyond {:e}",
+            fig.radial_error, fig.radial_tolerance
+        ));
+    }
+    for c in 0..12 {
+        if fig.error[c] > fig.tolerance[c] {
+            failed.push(format!(
+                "{}: {:e} beyond {:e} (content {:e})",
+                NAMES[c], fig.error[c], fig.tolerance[c], fig.content[c]
+            ));
+        }
+    }
+    assert!(
+        failed.is_empty(),
+        "{}: departs from Newton's law:\n  {}",
+        case.name,
+        failed.join("\n  ")
+    );
 }
 
 /// A near-rigid hinged blade, flapping and lagging from a disturbed start, on a hub that
