@@ -5,47 +5,65 @@
 //! (air, gravity) leave over from the rate of change of its momentum:
 //!
 //! ```text
-//! root.force  = F_ext − dP/dt,              P   = ∫ m v_abs dx,
-//! root.moment = M_ext,O − dH_O/dt − V_O × P,  H_O = ∫ (p − p_O) × m v_abs dx + ∫ h_section dx,
+//! root.force  = F_ext − dP/dt,                 P   = ∫ m v_abs dx,
+//! root.moment = M_ext,O − dH_O/dt − V_O × P,   H_O = ∫ (p − p_O) × m v_abs dx + ∫ J ω_s dx,
 //! ```
 //!
-//! about the root point O (the hinge or the clamp at r₀ e_r, moving at V_O); `hub.force`,
-//! `hub.moment` the same for all the blades about the hub centre. The test writes the
-//! kinematics out itself: the deflections w, v, the twist θ and their rates at its own
-//! quadrature stations (five Gauss points per element), rebuilt from the model's modal state
-//! (`Model::dynamic_state`) and mode shapes (`Model::modes`, interpolated by the finite-element
-//! model's own shape functions, `FeModel::interpolate`), the point of the blade at
+//! about the root point O (the hinge or the clamp, at r₀ e_r, moving at V_O), on the rotating
+//! triad (e_r, e_t, n) of docs/INTERFACE.md; `hub.force`, `hub.moment` the same for all the
+//! blades about the hub centre, in hub axes. The test writes the kinematics out itself
+//! (`newton_kinematics`): w, v, θ and their rates at its own quadrature stations (five Gauss
+//! points per element) from the model's modal state (`Model::dynamic_state`, every blade) and
+//! mode shapes (`Model::modes`, interpolated by `FeModel::interpolate`), the point at
 //! p = r₀ e_r + (x + u_a) e_r + v e_t + w n with the foreshortening u_a = −½ ∫₀ˣ (w′² + v′²),
-//! its absolute velocity v_abs = V_h + (Ω n + ω_h) × p + ṗ_rel (hub translation, rotor speed,
-//! hub rate, elastic motion), the section's angular momentum J ω_s of its own rotation (the
-//! polar inertia I_p = I_f + I_l on the twist rate, the flap and lag inertias on the slope
-//! rates and the frame's rate). The derivatives are central differences of these momenta over
-//! the model stepped at fine steps, expressed in the hub frame (which turns at ω_h:
-//! d/dt|inertial = d/dt|hub + ω_h ×). The air's load is the test's own strip theory (docs/model.md
-//! §8, "Strip loads", written out here) at the same kinematics, gravity `hub.gravity`.
+//! its absolute velocity v_abs = V_h + (Ω n + ω_h) × p + ṗ_rel (the hub's translation, the
+//! rotor speed, the hub's rate, the elastic motion), and the section's own angular momentum
+//! J ω_s (the polar inertia on the twist rate, the flap and lag inertias on the slope rates and
+//! the frame's rate). The derivatives are fourth-order central differences
+//! D₄(h) = (−f₂ + 8f₁ − 8f₋₁ + f₋₂)/(12h), truncation h⁴ f⁽⁵⁾/30, of these momenta in the hub
+//! frame over the model stepped at h = 50 µs around each sample (the hub frame turns at ω_h:
+//! d/dt|inertial = d/dt|hub + ω_h ×). The air's load is the test's own strip theory (linear
+//! lift with `aero.lift_slope`, the drag c_d0, the moment arm of Eq. 22, U_T, U_P and the
+//! uniform inflow as docs/model.md §8 writes them, Glauert's inflow solved in closed form) at
+//! the same kinematics; gravity is `hub.gravity`.
 //!
-//! **Tolerances** (per component, measured from the run itself, not typed in):
-//! - *the finite differences*: the fourth-order central difference D₄(h) (error h⁴ f⁽⁵⁾/30);
-//!   its error is estimated by Richardson, |D₄(2h) − D₄(h)|/15, taken twice;
-//! - *what the linear model leaves out*: the model is linear in the deflection about the
-//!   undeflected axis (docs/model.md §8, "What is left out": the hub-motion loads at the
-//!   undeformed axis, the rotary inertia's gyroscopic terms; the radial force without the
-//!   foreshortening's centrifugal part). The test's kinematics keep every term; the second-order
-//!   parts are switched off one at a time — the foreshortening, the deflection × deflection-rate
-//!   products in the lever arms, the hub rate acting on the deflection, the section's rotary
-//!   inertia beyond the twist, the external loads at the deflected position — and the largest
-//!   change each makes in each component over the run, summed, taken twice, bounds what the model
-//!   may miss (it keeps some of those terms and leaves out others);
-//! - *the quadrature of the air*: the model integrates the strips by three Gauss points per
-//!   element (docs/model.md §8); the test's five-point integral against its own three-point one
-//!   bounds that rule's error (the kink of U_T|U_T| in reverse flow), taken twice;
-//! - a floor of 10⁻⁹ of the load scale Ω²(r₀M + S) (N; times l for moments): the step's own
-//!   integration error (`solver.tolerance` = 10⁻¹², relative) and rounding.
+//! **What the model is documented to leave out** is taken off the exact reference, signed,
+//! before comparing: the hub-motion loads act at the undeformed axis (docs/model.md §8, "What is
+//! left out"), so the hub rate's acceleration of the deflection d, 2ω_h × (Ω n × d) +
+//! ω_h × (ω_h × d), is missing, and the hub's acceleration, gravity and the air act with the
+//! lever arm x e_r instead of x e_r + d; the air is integrated by three Gauss points per element
+//! (§8) — the test's own three-point integral less its five-point one (reported as
+//! "quadrature": the model's rule error, up to 16 N in reverse flow).
 //!
-//! The first-order content of each component (its largest value beyond the steady centrifugal
-//! force) is asserted to exceed the tolerance, so that the checks bite: the Coriolis force of the
-//! lagging blade (2Ω ∫ m v̇ dx in the radial force) and the hub motion's loads are many times the
-//! tolerance.
+//! **Tolerances**, per component, measured from the run (the largest over the samples):
+//! - the finite differences: Richardson's |D₄(2h) − D₄(h)|/15, taken twice (the elastic blades'
+//!   kept modes are below 41 Hz, ωh < 0.013; the near-rigid blade's stiff modes, up to 2.3 kHz,
+//!   ωh = 0.73, are barely excited, and the estimate holds their part);
+//! - the second-order parts of the kinematics the linear model does not carry, each switched off
+//!   in the reference in turn (its largest change of the component over the run, summed, taken
+//!   twice: a bound, since the model keeps some of them). Forces: a·e_t = v̈ − Ω²v + 2Ω u̇_a and
+//!   a·n = ẅ are linear but for the foreshortening's Coriolis term, which the model keeps (its
+//!   gyroscopic loads), so the in-plane and normal forces take no allowance at all; the radial
+//!   a·e_r = ü_a − 2Ωv̇ − Ω²(r₀ + x + u_a) has the foreshortening's ü_a − Ω²u_a, which the model
+//!   leaves out (a second-order term, Ω² S (β² + ζ²)/2 for a rigid blade), so the radial force
+//!   takes the foreshortening's part, and is also checked sharply against the reference without
+//!   it; the hub forces take the blades' radial parts along their e_r. Moments: the products of
+//!   the deflection with the relative velocity in the lever arm (the model keeps the axial
+//!   Coriolis force at the deflected axis, not the rest), the section's rotary inertia beyond
+//!   the twist's (the model carries only I_p θ̈), and the foreshortening in the lever of the
+//!   blade's own Ω² loads (third order, 2Ω² ∫ m |u_a| (|v| + |w|)). The torque, linear in the
+//!   model (∫ M − ∫ I_p θ̈ for this section: no centre-of-mass offset, ΔI = 0), is checked
+//!   sharply against the reference with every second-order part off, within their interaction
+//!   (third order);
+//! - a floor of 10⁻⁹ of Ω²(r₀M + S) (N; times R for moments): rounding and the stepping's own
+//!   error (`solver.tolerance` 10⁻¹², 10⁻⁹ with the air, whose reverse flow meets no tighter).
+//!
+//! The sharp checks (the in-plane and normal forces, the radial force without the
+//! foreshortening) must bite: each component's spread over the run is asserted to exceed a
+//! hundred times its tolerance. Flipping or dropping the radial Coriolis force 2Ω ∫ m v̇ of the
+//! gyroscopic loads, or the foreshortening's Coriolis force in the in-plane one, or r₀ e_r × F in
+//! the hub moment, fails them; the test checks the load recovery from the motion, not the modal
+//! equations that produce the motion (a sign error there moves the blade, consistently).
 
 mod newton_kinematics;
 
@@ -179,6 +197,8 @@ fn model_values(m: &Model) -> [f64; 12] {
 
 /// Run `case` with `inputs` held for `samples` samples spaced `spacing` s (the first after
 /// `settle` s), and compare.
+// The parallel arrays of the twelve components are indexed together.
+#[allow(clippy::needless_range_loop)]
 fn run(case: &Case, inputs: Inputs, settle: f64, samples: usize, spacing: f64) -> Figures {
     let p = params(case);
     let mut m = Model::new(p.clone(), inputs, 0.0).expect("model");
@@ -446,6 +466,8 @@ fn air_quadrature(m: &Model, span: &Span, mo: &Motion, air: &Air) -> [f64; 12] {
 }
 
 /// Every comparison of the run; all failures are reported together.
+// The parallel arrays of the twelve components are indexed together.
+#[allow(clippy::needless_range_loop)]
 fn check(case: &Case, fig: &Figures) {
     let mut failed = Vec::new();
     if fig.torque_error > fig.torque_tolerance {
@@ -459,6 +481,19 @@ fn check(case: &Case, fig: &Figures) {
             "root.force[1] without the foreshortening: {:e} beyond {:e}",
             fig.radial_error, fig.radial_tolerance
         ));
+    }
+    // The sharp checks bite: what they compare moves by far more than they allow.
+    for (c, tol) in [
+        (0, fig.radial_tolerance),
+        (1, fig.tolerance[1]),
+        (2, fig.tolerance[2]),
+    ] {
+        if fig.content[c] < 100.0 * tol {
+            failed.push(format!(
+                "{} moves by {:e} only, against a tolerance of {:e}",
+                NAMES[c], fig.content[c], tol
+            ));
+        }
     }
     for c in 0..12 {
         if fig.error[c] > fig.tolerance[c] {

@@ -16,10 +16,10 @@ pub const LENGTH: f64 = 4.5;
 pub const I_SECTION: f64 = 0.005;
 pub const OMEGA: f64 = 40.0;
 /// The fine step of the finite differences, s (Ωh = 0.002 rad: the rotor's harmonics are
-/// differentiated to (Ωh)⁴/30 ≈ 5·10⁻¹³; the blade's highest kept modes, below 2·10³ rad/s,
-/// to 10⁻⁵ of their part).
+/// differentiated to (Ωh)⁴/30 ≈ 5·10⁻¹³ of their part; the elastic blades' kept modes, below
+/// 260 rad/s, to 10⁻⁹).
 pub const H: f64 = 5e-5;
-/// Rotor radius of the air's cases (root offset + length), m.
+/// The chord of the air's cases, m.
 pub const CHORD: f64 = 0.27;
 
 /// Shape values of every kept mode at one point: (w, w′, θ, v, v′) per mode.
@@ -442,6 +442,8 @@ pub fn newton_hub(r: &[Momenta; 9], mo: &Motion) -> [[f64; 6]; 2] {
 /// The twelve Newton values (blade 1's root force and moment, the hub force and moment) from
 /// the nine snapshots of every blade: by D₄(h), by D₄(2h), and each blade's radial root force
 /// by D₄(h).
+// The parallel arrays of the twelve components are indexed together.
+#[allow(clippy::needless_range_loop)]
 pub fn newton(
     snaps: &[Vec<(f64, Momenta)>; 9],
     r0: f64,
