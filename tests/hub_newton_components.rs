@@ -172,13 +172,10 @@ struct Figures {
     tolerance: [f64; 12],
     /// The spread of the reference over the samples (the first-order content).
     content: [f64; 12],
-    /// The radial root force against the reference without the foreshortening (all the
-    /// model leaves out of it when the hub does not turn), and its tolerance.
-    radial_error: f64,
-    radial_tolerance: f64,
-    /// The torque against the reference with every second-order part off, and its tolerance.
-    torque_error: f64,
-    torque_tolerance: f64,
+    /// Against the linear reference with the model's documented second-order terms: the error
+    /// and the tolerance per component.
+    linear_error: [f64; 12],
+    linear_tolerance: [f64; 12],
 }
 
 /// The model's outputs as the twelve values.
@@ -277,7 +274,7 @@ fn run(case: &Case, inputs: Inputs, settle: f64, samples: usize, spacing: f64) -
     // Σ_k of blade k's radial foreshortening part: what it may put into the hub force.
     let mut field = [0.0f64; 12];
     let mut left = [0.0f64; 12];
-    let mut torque_third = 0.0f64;
+    let mut third = [0.0f64; 12];
     let mut hub_radial = [0.0f64; 2];
     let coarse = 1e-3;
     let goto = |m: &mut Model, t: f64| {
@@ -346,8 +343,6 @@ fn run(case: &Case, inputs: Inputs, settle: f64, samples: usize, spacing: f64) -
             let (off, _, off_radial) = newton(&snaps[i + 1], span.r0, &mo);
             offs_v.push(off);
             if i == 4 {
-                let lin = left_out(&snaps[i + 1][4])[0] + rule[0];
-                fig.radial_error = fig.radial_error.max((got[0] - off[0] - lin).abs());
                 // Σ_k of blade k's radial foreshortening part along its e_r: what the hub
                 // force may miss of it.
                 let mut v = V3::zeros();
@@ -361,20 +356,22 @@ fn run(case: &Case, inputs: Inputs, settle: f64, samples: usize, spacing: f64) -
                 pc[c] = pc[c].max((exact[c] - off[c]).abs());
             }
         }
-        // The torque: the model's is linear in the motion (∫ M − ∫ I_p θ̈ for this section,
-        // no centre-of-mass offset and ΔI = 0), so against the reference with every
-        // second-order part off, and the interaction of the parts (third order) as its
-        // tolerance.
-        let all_off = offs_v[5][3] + left_out(&snaps[6][4])[3] + rule[3];
-        let summed = offs_v[4][3] + offs_v[2][3] + offs_v[3][3] - 2.0 * exact[3] + delta[3];
-        fig.torque_error = fig.torque_error.max((got[3] - all_off).abs());
-        torque_third = torque_third.max((all_off - summed).abs());
+        // The linear reference: every second-order part of the kinematics off, the
+        // documented omissions and the three-point rule taken off, the second-order terms the
+        // model keeps added (the foreshortening's Coriolis force, the axial Coriolis force at
+        // the deflected axis). Its tolerance: the next order, those kept terms times the largest
+        // slope.
+        let lin_lo = left_out(&snaps[6][4]);
+        let k = kept(&snaps[0][4]);
+        let slope1 = snaps[0][4][0].1.slope;
+        let slope = snaps[0][4].iter().fold(0.0f64, |a, (_, b)| a.max(b.slope));
+        for c in 0..12 {
+            let r = offs_v[5][c] + lin_lo[c] + rule[c] + k[c];
+            fig.linear_error[c] = fig.linear_error[c].max((got[c] - r).abs());
+            let s = if c < 6 { slope1 } else { slope };
+            third[c] = third[c].max(k[c].abs() * s);
+        }
     }
-    fig.torque_tolerance = 2.0 * (torque_third + fd[3]) + floor * (LENGTH + span.r0);
-    eprintln!(
-        "{}: the torque against the linear reference: error {:10.3e}  tolerance {:10.3e}",
-        case.name, fig.torque_error, fig.torque_tolerance
-    );
     // What the model may leave out, per component (module documentation): the pieces
     // [foreshortening, arms, hub rate on the deflection, rotary inertia, external loads at the
     // deflection]. The in-plane and normal accelerations of a point of the blade turning at Ω,
@@ -401,14 +398,12 @@ fn run(case: &Case, inputs: Inputs, settle: f64, samples: usize, spacing: f64) -
             1.0
         };
         fig.tolerance[c] = 2.0 * (second + fd[c]) + floor * lever;
+        fig.linear_tolerance[c] = 2.0 * (third[c] + fd[c]) + floor * lever;
         fig.content[c] = hi[c] - lo[c];
-        if c == 0 {
-            fig.radial_tolerance = 2.0 * fd[0] + floor;
-            eprintln!(
-                "{}: radial without the foreshortening: error {:10.3e}  tolerance {:10.3e}",
-                case.name, fig.radial_error, fig.radial_tolerance
-            );
-        }
+        eprintln!(
+            "{}: {:<15} linear reference: error {:10.3e}  tolerance {:10.3e} (next order {:9.2e})",
+            case.name, NAMES[c], fig.linear_error[c], fig.linear_tolerance[c], third[c]
+        );
         eprintln!(
             "{}: {:<15} pieces {:9.2e} {:9.2e} {:9.2e} {:9.2e} {:9.2e} left out {:9.2e}",
             case.name,
@@ -470,28 +465,18 @@ fn air_quadrature(m: &Model, span: &Span, mo: &Motion, air: &Air) -> [f64; 12] {
 #[allow(clippy::needless_range_loop)]
 fn check(case: &Case, fig: &Figures) {
     let mut failed = Vec::new();
-    if fig.torque_error > fig.torque_tolerance {
-        failed.push(format!(
-            "root.moment[1] against the linear reference: {:e} beyond {:e}",
-            fig.torque_error, fig.torque_tolerance
-        ));
-    }
-    if fig.radial_error > fig.radial_tolerance {
-        failed.push(format!(
-            "root.force[1] without the foreshortening: {:e} beyond {:e}",
-            fig.radial_error, fig.radial_tolerance
-        ));
-    }
-    // The sharp checks bite: what they compare moves by far more than they allow.
-    for (c, tol) in [
-        (0, fig.radial_tolerance),
-        (1, fig.tolerance[1]),
-        (2, fig.tolerance[2]),
-    ] {
-        if fig.content[c] < 100.0 * tol {
+    for c in 0..12 {
+        if fig.linear_error[c] > fig.linear_tolerance[c] {
+            failed.push(format!(
+                "{} against the linear reference: {:e} beyond {:e}",
+                NAMES[c], fig.linear_error[c], fig.linear_tolerance[c]
+            ));
+        }
+        // The sharp check bites: what it compares moves by several times what it allows.
+        if fig.content[c] < 5.0 * fig.linear_tolerance[c] {
             failed.push(format!(
                 "{} moves by {:e} only, against a tolerance of {:e}",
-                NAMES[c], fig.content[c], tol
+                NAMES[c], fig.content[c], fig.linear_tolerance[c]
             ));
         }
     }

@@ -212,6 +212,13 @@ pub struct Momenta {
     pub lo_f: V3,
     pub lo_mr: V3,
     pub lo_mc: V3,
+    /// The second-order loads the model keeps, on the hub (the force, about the root, about
+    /// the hub centre).
+    pub k_f: V3,
+    pub k_mr: V3,
+    pub k_mc: V3,
+    /// The largest slope |w′|, |v′| over the span (the next order's relative size).
+    pub slope: f64,
 }
 
 impl std::ops::AddAssign for Momenta {
@@ -229,6 +236,10 @@ impl std::ops::AddAssign for Momenta {
         self.lo_f += o.lo_f;
         self.lo_mr += o.lo_mr;
         self.lo_mc += o.lo_mc;
+        self.k_f += o.k_f;
+        self.k_mr += o.k_mr;
+        self.k_mc += o.k_mc;
+        self.slope = self.slope.max(o.slope);
     }
 }
 
@@ -299,6 +310,7 @@ pub fn blade(span: &Span, y: &[(f64, f64)], psi: f64, mo: &Motion, keep: Keep) -
             ua += wh.0;
             uad += wh.1;
         }
+        let uad_exact = -0.5 * uad;
         let ua = if keep.foreshortening { -0.5 * ua } else { 0.0 };
         let uad = if keep.foreshortening_rate {
             -0.5 * uad
@@ -329,8 +341,22 @@ pub fn blade(span: &Span, y: &[(f64, f64)], psi: f64, mo: &Motion, keep: Keep) -
         let a_field = mo.acc + mo.wh.cross(&spin.cross(&p0)) * 2.0 + mo.wh.cross(&mo.wh.cross(&p0));
         let lever = d.cross(&(a_field - mo.g)) * m;
         out.lo_f += da * m;
-        out.lo_mr += rho0.cross(&da) * m + lever;
-        out.lo_mc += p0.cross(&da) * m + lever;
+        // The twist's angular momentum I_p θ̇ e_r turns with the frame: its gyroscopic moment
+        // −I_p θ̇ ω × e_r is the rotary inertia's gyroscopic term the model leaves out.
+        let gyro = w_frame.cross(&er) * (2.0 * I_SECTION * f.thd * p.dx);
+        out.lo_mr += rho0.cross(&da) * m + lever + gyro;
+        out.lo_mc += p0.cross(&da) * m + lever + gyro;
+        // The second-order Coriolis loads the model keeps (its gyroscopic loads, docs/model.md
+        // §8): −2m ω × u̇_a e_r of the foreshortening's rate at x e_r, and the axial part of
+        // −2m ω × (v̇ e_t + ẇ n) at the deflection v e_t + w n.
+        let f_fore = -w_frame.cross(&(er * uad_exact)) * (2.0 * m);
+        let f_axial = er * (-w_frame.cross(&(et * f.vd + n * f.wd)) * (2.0 * m)).dot(&er);
+        let lateral = et * f.v + n * f.w;
+        let kept = rho0.cross(&f_fore) + lateral.cross(&f_axial);
+        out.k_f += f_fore;
+        out.k_mr += kept;
+        out.k_mc += root.cross(&f_fore) + kept;
+        out.slope = out.slope.max(f.wx.abs()).max(f.vx.abs());
         let arm_v = if keep.arms {
             (rho0 + d).cross(&v)
         } else {
@@ -485,6 +511,24 @@ pub fn left_out(snap: &[(f64, Momenta)]) -> [f64; 12] {
     let mut out = [0.0; 12];
     out[..3].copy_from_slice(&on(b.lo_f));
     out[3..6].copy_from_slice(&on(b.lo_mr));
+    out[6..9].copy_from_slice(&[f.x, f.y, f.z]);
+    out[9..].copy_from_slice(&[m.x, m.y, m.z]);
+    out
+}
+
+/// The second-order loads the model keeps ([`Momenta::k_f`]), in the twelve values' layout.
+pub fn kept(snap: &[(f64, Momenta)]) -> [f64; 12] {
+    let (er, et, n) = triad(snap[0].0);
+    let b = &snap[0].1;
+    let on = |v: V3| [v.dot(&er), v.dot(&et), v.dot(&n)];
+    let (mut f, mut m) = (V3::zeros(), V3::zeros());
+    for (_, x) in snap {
+        f += x.k_f;
+        m += x.k_mc;
+    }
+    let mut out = [0.0; 12];
+    out[..3].copy_from_slice(&on(b.k_f));
+    out[3..6].copy_from_slice(&on(b.k_mr));
     out[6..9].copy_from_slice(&[f.x, f.y, f.z]);
     out[9..].copy_from_slice(&[m.x, m.y, m.z]);
     out
