@@ -27,43 +27,47 @@
 //! uniform inflow as docs/model.md §8 writes them, Glauert's inflow solved in closed form) at
 //! the same kinematics; gravity is `hub.gravity`.
 //!
-//! **What the model is documented to leave out** is taken off the exact reference, signed,
-//! before comparing: the hub-motion loads act at the undeformed axis (docs/model.md §8, "What is
-//! left out"), so the hub rate's acceleration of the deflection d, 2ω_h × (Ω n × d) +
-//! ω_h × (ω_h × d), is missing, and the hub's acceleration, gravity and the air act with the
-//! lever arm x e_r instead of x e_r + d; the air is integrated by three Gauss points per element
-//! (§8) — the test's own three-point integral less its five-point one (reported as
-//! "quadrature": the model's rule error, up to 16 N in reverse flow).
+//! **Two references.** The *exact* one keeps every term of these kinematics. The *linear* one
+//! switches every second-order part off (the foreshortening, the products of the deflection with
+//! the relative velocity in the lever arms, the section's rotary inertia beyond the twist's
+//! I_p θ̇ e_r) and adds back the second-order terms the model is documented to keep, written from
+//! the test's kinematics: the Coriolis force −2m ω × u̇_a e_r of the foreshortening's rate and the
+//! axial part of −2m ω × (v̇ e_t + ẇ n) acting at the deflection v e_t + w n (docs/model.md §8,
+//! "Coriolis loads of the blade's own motion"). From both, what the model is documented to leave
+//! out is taken off, signed (§8, "What is left out"): the hub-motion loads act at the undeformed
+//! axis, so the hub rate's acceleration of the deflection d, 2ω_h × (Ω n × d) + ω_h × (ω_h × d),
+//! is missing and the hub's acceleration, gravity and the air act with the lever arm x e_r
+//! instead of x e_r + d; the twist's angular momentum I_p θ̇ e_r turns with the frame without
+//! its gyroscopic moment; and the air is integrated by three Gauss points per element — the
+//! test's own three-point integral less its five-point one (reported as "quadrature", up to
+//! 16 N in reverse flow).
 //!
-//! **Tolerances**, per component, measured from the run (the largest over the samples):
+//! **Tolerances**, per component, from the run itself (the largest over the samples):
 //! - the finite differences: Richardson's |D₄(2h) − D₄(h)|/15, taken twice (the elastic blades'
 //!   kept modes are below 41 Hz, ωh < 0.013; the near-rigid blade's stiff modes, up to 2.3 kHz,
 //!   ωh = 0.73, are barely excited, and the estimate holds their part);
-//! - the second-order parts of the kinematics the linear model does not carry, each switched off
-//!   in the reference in turn (its largest change of the component over the run, summed, taken
-//!   twice: a bound, since the model keeps some of them). Forces: a·e_t = v̈ − Ω²v + 2Ω u̇_a and
-//!   a·n = ẅ are linear but for the foreshortening's Coriolis term, which the model keeps (its
-//!   gyroscopic loads), so the in-plane and normal forces take no allowance at all; the radial
-//!   a·e_r = ü_a − 2Ωv̇ − Ω²(r₀ + x + u_a) has the foreshortening's ü_a − Ω²u_a, which the model
-//!   leaves out (a second-order term, Ω² S (β² + ζ²)/2 for a rigid blade), so the radial force
-//!   takes the foreshortening's part, and is also checked sharply against the reference without
-//!   it; the hub forces take the blades' radial parts along their e_r. Moments: the products of
-//!   the deflection with the relative velocity in the lever arm (the model keeps the axial
-//!   Coriolis force at the deflected axis, not the rest), the section's rotary inertia beyond
-//!   the twist's (the model carries only I_p θ̈), and the foreshortening in the lever of the
-//!   blade's own Ω² loads (third order, 2Ω² ∫ m |u_a| (|v| + |w|)). The torque, linear in the
-//!   model (∫ M − ∫ I_p θ̈ for this section: no centre-of-mass offset, ΔI = 0), is checked
-//!   sharply against the reference with every second-order part off, within their interaction
-//!   (third order);
 //! - a floor of 10⁻⁹ of Ω²(r₀M + S) (N; times R for moments): rounding and the stepping's own
-//!   error (`solver.tolerance` 10⁻¹², 10⁻⁹ with the air, whose reverse flow meets no tighter).
+//!   error (`solver.tolerance` 10⁻¹², 10⁻⁹ with the air, whose reverse flow meets no tighter);
+//! - against the linear reference, the next order: the kept second-order terms times the
+//!   largest slope |w′|, |v′| of the span, taken twice (the errors measured are 10⁻⁸–10⁻⁶ N
+//!   and N m, 1.2·10⁻⁴ N m at most, on the lag moment of the clamped blade on the turning hub);
+//! - against the exact reference, the second-order parts themselves, each switched off in turn
+//!   (its largest change of the component over the run, summed, taken twice: a bound, since the
+//!   model keeps some of them). Forces: a·e_t = v̈ − Ω²v + 2Ω u̇_a and a·n = ẅ are linear but for
+//!   the Coriolis term the model keeps, so the in-plane and normal forces take no allowance; the
+//!   radial a·e_r = ü_a − 2Ωv̇ − Ω²(r₀ + x + u_a) has the foreshortening's ü_a − Ω²u_a, which
+//!   the model leaves out (about Ω²S(β² + ζ²)/2 for a rigid blade), so the radial force takes the
+//!   foreshortening's part, and the hub forces the blades' parts along their e_r. Moments: the
+//!   lever-arm products, the rotary inertia beyond the twist's, and the foreshortening in the
+//!   lever of the blade's own Ω² loads (third order, 2Ω² ∫ m |u_a| (|v| + |w|)).
 //!
-//! The sharp checks (the in-plane and normal forces, the radial force without the
-//! foreshortening) must bite: each component's spread over the run is asserted to exceed a
-//! hundred times its tolerance. Flipping or dropping the radial Coriolis force 2Ω ∫ m v̇ of the
-//! gyroscopic loads, or the foreshortening's Coriolis force in the in-plane one, or r₀ e_r × F in
-//! the hub moment, fails them; the test checks the load recovery from the motion, not the modal
-//! equations that produce the motion (a sign error there moves the blade, consistently).
+//! Each component must move over the run by at least five times its linear-reference tolerance,
+//! so that the sharp check bites. Flipping or dropping the radial Coriolis force 2Ω ∫ m v̇ of the
+//! gyroscopic loads, flipping the foreshortening's Coriolis force in the in-plane force or the
+//! axial Coriolis force's moment at the deflected axis, dropping r₀ e_r × F from the hub moment or
+//! flipping the hub rate's gyroscopic acceleration fails it (docs/validation.md §8); the test
+//! checks the load recovery from the motion, not the modal equations that produce the motion (a
+//! sign error there moves the blade, and the loads follow it consistently).
 
 mod newton_kinematics;
 
