@@ -275,7 +275,6 @@ fn run(case: &Case, inputs: Inputs, settle: f64, samples: usize, spacing: f64) -
     let mut fig = Figures::default();
     let (mut lo, mut hi) = ([f64::INFINITY; 12], [f64::NEG_INFINITY; 12]);
     let (mut fd, mut piece, mut quad) = ([0.0f64; 12], [[0.0f64; 12]; 6], [0.0f64; 12]);
-    // Σ_k of blade k's radial foreshortening part: what it may put into the hub force.
     let mut field = [0.0f64; 12];
     let mut left = [0.0f64; 12];
     let mut third = [0.0f64; 12];
@@ -323,9 +322,6 @@ fn run(case: &Case, inputs: Inputs, settle: f64, samples: usize, spacing: f64) -
             delta[c] += rule[c];
             quad[c] = quad[c].max(rule[c].abs());
         }
-        // The moment's parts no switch isolates: the hub's acceleration at the deflection,
-        // and the foreshortening in the lever arm of the uniform field, of the hub rate's
-        // loads and (third order) of the blade's own Ω² loads.
         // The foreshortening in the lever arm of the blade's own Ω² loads (third order).
         let mut total = Momenta::default();
         for (_, b) in &snaps[0][4] {
@@ -376,15 +372,10 @@ fn run(case: &Case, inputs: Inputs, settle: f64, samples: usize, spacing: f64) -
             third[c] = third[c].max(k[c].abs() * s);
         }
     }
-    // What the model may leave out, per component (module documentation): the pieces
-    // [foreshortening, arms, hub rate on the deflection, rotary inertia, external loads at the
-    // deflection]. The in-plane and normal accelerations of a point of the blade turning at Ω,
-    // a·e_t = v̈ − Ω²v + 2Ω u̇_a and a·n = ẅ, are linear but for the foreshortening's Coriolis
-    // term, which the model keeps ([`rotorblade::flight`]'s gyroscopic loads); the radial one,
-    // a·e_r = ü_a − 2Ωv̇ − Ω²(r₀ + x + u_a), has the foreshortening's ü_a − Ω²u_a, which it
-    // leaves out; a uniform field (the hub's acceleration, gravity) loads the forces the same
-    // wherever the mass sits; the hub rate acting on the deflection is left out everywhere. The
-    // moments take every piece.
+    // The exact reference's allowance per component (module documentation), of the pieces
+    // [foreshortening, its rate, lever-arm products, rotary inertia, both foreshortenings,
+    // all]: the radial force the foreshortening's, the in-plane and normal forces none, the
+    // moments the lever-arm products and the rotary inertia (with the third-order bound).
     for c in 0..12 {
         let pieces: &[usize] = match c {
             0 => &[0, 1],
