@@ -125,7 +125,9 @@ docs:
 # the C host benchmark (tests/c/bench.c, on the time-domain C API), the trivial reference
 # FMU (bench/trivial, built against the FMI 2 headers fmpy ships) and the FMI-path benchmark
 # (bench/fmi_bench.c: the FMU binary through fmi2DoStep/fmi2GetReal), and the hand-written
-# floor of the hover step's arithmetic (bench/floor.c). See bench/README.md.
+# floor of the hover step's arithmetic (bench/floor.c), and of the forward-flight step's
+# (bench/floor_flight.c, on the paper blade's modes that bench/flight_floor.py writes through
+# the C API). See bench/README.md.
 BENCH_DIR := target/bench
 bench: venv fmu
 	$(CC) $(CFLAGS_C) -o target/c_bench tests/c/bench.c $(C_LINK)
@@ -138,6 +140,10 @@ bench: venv fmu
 	$(PY) bench/trivial/package.py $(BENCH_DIR) $(BENCH_DIR)/Trivial.so $(BENCH_DIR)/TrivialAny.so fmu/RotorBlade.fmu
 	$(CC) -std=c11 -Wall -Wextra -Werror -O3 -o $(BENCH_DIR)/floor bench/floor.c -lm
 	$(CC) -std=c11 -Wall -Wextra -Werror -O3 -mavx2 -mfma -o $(BENCH_DIR)/floor_avx2 bench/floor.c -lm
+	$(CC) -std=c11 -Wall -Wextra -Werror -O3 -o $(BENCH_DIR)/floor_flight bench/floor_flight.c -lm
+	$(CC) -std=c11 -Wall -Wextra -Werror -O3 -mavx2 -mfma -o $(BENCH_DIR)/floor_flight_avx2 \
+	    bench/floor_flight.c -lm
+	$(PY) bench/flight_floor.py $(LIB) $(BENCH_DIR)/floor_flight.dat
 	$(CC) -std=c11 -Wall -Wextra -Werror -O2 -I"$(FMI_HEADERS)" -o $(BENCH_DIR)/fmi_bench \
 	    bench/fmi_bench.c -ldl -lm
 	$(CC) -std=c11 -Wall -Wextra -Werror -O2 \

@@ -20,6 +20,9 @@
    hover step.
 7. The rotor (issue 13): at the same flight condition, four blades with Pitt-Peters inflow in
    one instance against one blade, both read for their hub outputs.
+6-7. Their floor (bench/floor_flight.c, bench/flight_floor.py): the forward-flight step's
+   arithmetic by hand, one blade and four with Pitt-Peters, at the sub-steps its own accuracy
+   scan needs; FMI / floor and the real-time factors, and the model's own sub-step count.
 
 Nothing here asserts on wall time: every ratio is between numbers measured in this run.
 """
@@ -62,6 +65,13 @@ FMI_BENCH = ROOT / "target" / "bench" / "fmi_bench"
 FMI_GETREAL_BENCH = ROOT / "target" / "bench" / "fmi_getreal_bench"
 FLOOR = ROOT / "target" / "bench" / "floor"
 FLOOR_AVX2 = ROOT / "target" / "bench" / "floor_avx2"
+# The forward-flight floor of parts 6 and 7 and its coefficients (bench/flight_floor.py).
+FLOOR_FLIGHT = ROOT / "target" / "bench" / "floor_flight"
+FLOOR_FLIGHT_AVX2 = ROOT / "target" / "bench" / "floor_flight_avx2"
+FLOOR_FLIGHT_COEFFS = ROOT / "target" / "bench" / "floor_flight.dat"
+# The forward-flight condition of parts 6 and 7 (fmi_real's "flight" and "rotor4").
+FLIGHT_START = {"aero.model": 3, "hub.velocity[1]": 43.7, "rotor.cyclic_sin": -0.04}
+ROTOR4_START = dict(FLIGHT_START, **{"rotor.blades": 4, "rotor.inflow": 2})
 # The real blade of part 5: BModes certification blade 1 (21 stations, non-uniform), its main
 # .bmi file, as the FMU ships it under resources/ (and, absolute, for the C API).
 REAL_BLADE = "blades/certtest01_nonunif_blade/Test01_nonunif_blade.bmi"
@@ -214,6 +224,25 @@ def fmi_path(quick):
     return out
 
 
+def has_avx2_fma():
+    cpuinfo = pathlib.Path("/proc/cpuinfo")
+    flags = cpuinfo.read_text() if cpuinfo.exists() else ""
+    return " avx2" in flags and " fma" in flags
+
+
+def floor_flight(quick):
+    """bench/floor_flight.c through bench/flight_floor.py (parts 6 and 7's floor)."""
+    import flight_floor
+
+    log("[floor_flight] accuracy scan, timing, the model's sub-steps")
+    try:
+        return flight_floor.measure(FLOOR_FLIGHT, FLOOR_FLIGHT_AVX2 if has_avx2_fma() else None,
+                                    FLOOR_FLIGHT_COEFFS, quick, FMU,
+                                    {"one blade": FLIGHT_START, "four blades": ROTOR4_START})
+    except RuntimeError as e:
+        return {"available": False, "why": str(e)}
+
+
 def floor(quick):
     """bench/floor.c: the hover step's arithmetic written by hand (issue 14's floor), with the
     issue's dense 9 x 25 output map and with RotorBlade's own sparse one."""
@@ -234,9 +263,7 @@ def floor(quick):
     # For information (no target): the same floor built for AVX2 + FMA (-mavx2 -mfma, GCC
     # contracting to fused multiply-adds), where the CPU has them; RotorBlade chooses its AVX2
     # kernels at run time (without fused operations, for the same bits everywhere).
-    cpuinfo = pathlib.Path("/proc/cpuinfo")
-    flags = cpuinfo.read_text() if cpuinfo.exists() else ""
-    if FLOOR_AVX2.exists() and " avx2" in flags and " fma" in flags:
+    if FLOOR_AVX2.exists() and has_avx2_fma():
         avx = run(FLOOR_AVX2, "dense")
         if not isinstance(avx, str):
             out["dense_avx2"] = avx
@@ -815,7 +842,37 @@ def forward_flight_report(results):
     hover, flight = fi["default"]["ns_per_step_min"], fi["flight"]["ns_per_step_min"]
     return ["Forward flight (issue 12), FMI fmi2DoStep(1 ms) + fmi2GetReal(7 outputs), best of repeats",
             f"  hover (exact) {fmt_ns(hover)}, forward flight mu = 0.2 {fmt_ns(flight)}: "
-            f"{flight / hover:.0f}x; real-time factor {1e6 / flight:.0f} (1 ms steps)"]
+            f"{flight / hover:.0f}x; real-time factor {1e6 / flight:.0f} (1 ms steps)",
+            *flight_floor_lines(results, "one", "flight_hub", "one blade, Glauert's inflow")]
+
+
+def flight_floor_lines(results, key, fmi_name, what):
+    """The forward-flight floor beside the FMI step of the same case: ns per step, FMI /
+    floor, the real-time factors, the sub-steps (the floor's by its accuracy scan, the
+    model's accepted counts)."""
+    ff, fi = results.get("floor_flight", {}), results["fmi_real"]
+    if not ff.get("available"):
+        return [f"  floor (bench/floor_flight.c): unavailable ({ff.get('why')})"]
+    rec = ff[key]
+    fl = rec["time"]["ns_per_step_min"]
+    fmi = fi[fmi_name]["ns_per_step_min"]
+    errs = rec["scan"]["relative_error"]
+    scan = ", ".join(f"N={n} {max(e):.1e}" for n, e in errs.items())
+    lines = [f"  floor, {what} (bench/floor_flight.c, -O3 baseline, N = {rec['substeps']} "
+             f"sub-steps): {fmt_ns(fl)}; FMI {fmt_ns(fmi)} (hub outputs) / floor "
+             f"{fmi / fl:.2f}x; real-time factor FMI {1e6 / fmi:.1f}, floor {1e6 / fl:.1f}",
+             f"    the floor's N: the smallest with max|error|/peak <= {ff['accuracy']:g} "
+             f"(root shear, hub moments) against N = {rec['scan']['reference_substeps']}: "
+             + scan]
+    if "time_avx2" in rec:
+        lines.append(f"    floor built -mavx2 -mfma (information): "
+                     f"{fmt_ns(rec['time_avx2']['ns_per_step_min'])}")
+    model = ff.get("model", {}).get("one blade" if key == "one" else "four blades")
+    if model:
+        counts = ", ".join(f"{n} on {c}" for n, c in model["substeps"].items())
+        lines.append(f"    the model's accepted sub-steps per 1 ms step (of step doubling: "
+                     f"each 3 RK4 steps, after a rejected pass of 1): {counts} steps")
+    return lines
 
 
 def rotor_report(results):
@@ -832,7 +889,8 @@ def rotor_report(results):
     return ["Rotor (issue 13), FMI fmi2DoStep(1 ms) + fmi2GetReal(hub outputs), mu = 0.2, best of repeats",
             f"  one blade {fmt_ns(one)}, four blades + Pitt-Peters {fmt_ns(four)}: {ratio:.2f}x "
             f"(target <= 4.5x: {'met' if ratio <= 4.5 else 'NOT met'}); "
-            f"init {i1 * 1e3:.2f} ms vs {i4 * 1e3:.2f} ms ({i4 / i1:.2f}x)"]
+            f"init {i1 * 1e3:.2f} ms vs {i4 * 1e3:.2f} ms ({i4 / i1:.2f}x)",
+            *flight_floor_lines(results, "four", "rotor4", "four blades + Pitt-Peters")]
 
 
 def jsonable(o):
@@ -863,6 +921,7 @@ def main():
     results["fmi_real"] = fmi_real(args.quick)
     results["fmi_path"] = fmi_path(args.quick)
     results["floor"] = floor(args.quick)
+    results["floor_flight"] = floor_flight(args.quick)
     repeats = 3 if args.quick else 5
     log("[fmpy] simulate_fmu, RotorBlade and trivial, interleaved")
     results["fmpy"] = fmpy_bench(repeats)
