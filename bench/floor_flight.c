@@ -38,18 +38,23 @@
  * loss), the probe stations' angles of attack (aero.alpha, not read), the error control
  * (step doubling: the model's check of its sub-steps, not the arithmetic of the result).
  *
- * Operation count (M = 10 modes, S = 120 stations, B blades, N sub-steps), multiply-adds
- * counted as two operations:
- *   per station and evaluation: kinematics 40, velocities and pitch 7, lift 6, projection 42,
- *     lift sums 3: 98 (Pitt-Peters adds the inflow's r term, 2);
- *   per blade and evaluation: S x 98 + ~20 (azimuth, cyclic pitch) = 11 780;
- *   per evaluation: B x 11 780 + the inflow rates (~40 under Pitt-Peters);
- *   per sub-step: 4 evaluations + the propagators and stages (~12 M per blade);
- *   per output: B x (S x 144 + M x 12 + ~40);
- *   per 1 ms step: N x 4 x B x 11 780 + B x 17 400 ~ B (47 120 N + 17 400):
- *     one blade, N = 2: 1.1e5 operations; four blades, N = 2: 4.5e5.
+ * Operation count (M = 10 modes, S = 120 stations, B blades, N sub-steps; a multiply-add
+ * counted as two operations):
+ *   per station and evaluation: kinematics 38 (two sums of 10 products), velocities, inflow
+ *     and pitch 7, lift 7 (|U_T|, F_n, dx, the moment arm), projection 40, lift sums 3: 95;
+ *   per blade and evaluation: S x 95 + ~20 (azimuth, cyclic pitch, inflow) = 11 420;
+ *   per evaluation: B x 11 420 + the Pitt-Peters rates (~40, B > 1);
+ *   per sub-step: 4 evaluations + the propagators and the stages (~45 per mode and blade);
+ *   per output: B x (S x ~125 (four sums of 10 products, the in-plane load, the Coriolis
+ *     terms, six span sums) + M x 12 (modal accelerations and functionals) + ~40 (root loads
+ *     into the hub frame));
+ *   per 1 ms step: ~ B (46 130 N + 15 160): one blade at N = 4, 2.0e5 operations; four
+ *     blades at N = 4, 8.0e5 (three quarters of it the 16 evaluations' modal kinematics and
+ *     projection).
+ * N is the smallest sub-step count whose result stays within 4e-7 of the peak of the floor's
+ * own N = 256 (`accuracy` below; bench/flight_floor.py picks it, bench/README.md gives it).
  *
- * The coefficients: the paper's blade's own modes from RotorBlade's C API (bench/flight_coeffs.py
+ * The coefficients: the paper's blade's own modes from RotorBlade's C API (bench/flight_floor.py
  * writes them: frequencies, w, w', theta at the 120 stations, rho A, e, I_cg), the defaults of
  * docs/INTERFACE.md for the air and the flight condition (rho 1.225, c 0.27, a 5.7, arm 0.0555,
  * Omega 44.5, R 4.91, hub speed 43.7 m/s: mu = 0.2, theta_1s = -0.04, Glauert's inflow of the
@@ -58,7 +63,7 @@
  * (the floor measures the operation count, and its sub-step count needs a realistic forcing).
  *
  *   floor_flight COEFFS BLADES SUBSTEPS STEPS REPEATS  ->  {"ns_per_step_min": ..., ...}
- *   floor_flight COEFFS BLADES accuracy STEPS          ->  the error of SUBSTEPS = 1, 2, 4, 8
+ *   floor_flight COEFFS BLADES accuracy STEPS          ->  the error of SUBSTEPS = 1, 2, 4, 8, 16
  *       against SUBSTEPS = 256 over STEPS steps (after two revolutions of the reference from
  *       the static deflection), relative to the peak: blade 1's root shear, the hub moments.
  *
@@ -133,7 +138,6 @@ static void force(const Flight *F, double sp0, double cp0, const State *y, Force
                 wdot[k] += F->w[i][k] * vi;
             }
         }
-        double l0 = 0.0, l1 = 0.0, r0 = 0.0, r1 = 0.0;
         for (int k = 0; k < S; ++k) {
             double ut = F->omr[k] + vt;
             double up = vi0 + vi1 * F->r[k] + wdot[k] + slope[k] * ur;
@@ -142,13 +146,13 @@ static void force(const Flight *F, double sp0, double cp0, const State *y, Force
             double g = F->dx[k] * (F->k * at * (theta * ut - up));
             gn[k] = g;
             gm[k] = F->arm * g;
-            if (k & 1) {
-                l1 += g;
-                r1 += F->r[k] * g;
-            } else {
-                l0 += g;
-                r0 += F->r[k] * g;
-            }
+        }
+        double l0 = 0.0, l1 = 0.0, r0 = 0.0, r1 = 0.0;
+        for (int k = 0; k < S; k += 2) {
+            l0 += gn[k];
+            l1 += gn[k + 1];
+            r0 += F->r[k] * gn[k];
+            r1 += F->r[k + 1] * gn[k + 1];
         }
         double *f = out->f[b];
         for (int i = 0; i < M; ++i) {
