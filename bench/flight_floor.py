@@ -179,16 +179,15 @@ def measure(exe, exe_avx2, coeffs, quick, fmu=None, configs=None):
     if not exe.exists() or not coeffs.exists():
         return {"available": False, "why": f"{exe} or {coeffs} missing (make bench builds them)"}
     out = {"available": True, "accuracy": ACCURACY}
-    # Repeats of about 10 ms each (500 blade-steps), the minimum of many: on a shared machine
-    # a short repeat is the likelier to run alone on its core.
-    repeats = 7 if quick else 21
+    # Timed as bench/fmi_bench.c times the FMU in parts 6 and 7 (5 runs of as many steps,
+    # bench/run.py `fmi_real`), so that on a shared machine both see its load alike.
+    steps, repeats = (2000, 5) if quick else (20000, 5)
     for key, blades in (("one", 1), ("four", 4)):
         scan = accuracy(exe, coeffs, blades, 300)
         n = scan["chosen"]
         if n is None:
             return {"available": False, "why": f"floor_flight {blades} blades: no N <= 16 "
                     f"within {ACCURACY:g}: {scan}"}
-        steps = 500 // blades
         rec = {"scan": scan, "substeps": n,
                "time": timing(exe, coeffs, blades, n, steps, repeats)}
         if exe_avx2 is not None and pathlib.Path(exe_avx2).exists():
