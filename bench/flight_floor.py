@@ -172,16 +172,16 @@ def model_substeps(fmu, configs, stop=1.0):
     return out
 
 
-def measure(exe, exe_avx2, coeffs, quick, fmu=None, configs=None):
+def measure(exe, exe_avx2, coeffs, quick, steps, fmu=None, configs=None):
     """Parts 6 and 7's floor: the accuracy scan and the timing at the chosen N, one blade
     (Glauert's inflow) and four blades with Pitt–Peters; the model's own sub-steps."""
     exe, coeffs = pathlib.Path(exe), pathlib.Path(coeffs)
     if not exe.exists() or not coeffs.exists():
         return {"available": False, "why": f"{exe} or {coeffs} missing (make bench builds them)"}
     out = {"available": True, "accuracy": ACCURACY}
-    # Timed as bench/fmi_bench.c times the FMU in parts 6 and 7 (5 runs of as many steps,
+    # Timed as bench/fmi_bench.c times the FMU in parts 6 and 7 (5 runs of `steps` steps,
     # bench/run.py `fmi_real`), so that on a shared machine both see its load alike.
-    steps, repeats = (2000, 5) if quick else (20000, 5)
+    repeats = 5
     for key, blades in (("one", 1), ("four", 4)):
         scan = accuracy(exe, coeffs, blades, 300)
         n = scan["chosen"]

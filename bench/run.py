@@ -224,6 +224,12 @@ def fmi_path(quick):
     return out
 
 
+def flight_steps_of(quick):
+    """Steps per run of the forward-flight cases (fmi_bench and the floor alike): a
+    forward-flight step costs about a thousand hover steps, so fewer of them."""
+    return 2000 if quick else 20000
+
+
 def has_avx2_fma():
     cpuinfo = pathlib.Path("/proc/cpuinfo")
     flags = cpuinfo.read_text() if cpuinfo.exists() else ""
@@ -237,7 +243,7 @@ def floor_flight(quick):
     log("[floor_flight] accuracy scan, timing, the model's sub-steps")
     try:
         return flight_floor.measure(FLOOR_FLIGHT, FLOOR_FLIGHT_AVX2 if has_avx2_fma() else None,
-                                    FLOOR_FLIGHT_COEFFS, quick, FMU,
+                                    FLOOR_FLIGHT_COEFFS, quick, flight_steps_of(quick), FMU,
                                     {"one blade": FLIGHT_START, "four blades": ROTOR4_START})
     except RuntimeError as e:
         return {"available": False, "why": str(e)}
@@ -448,8 +454,7 @@ def fmi_real(quick):
         }
         out_of = {"flight_hub": hub_outs, "rotor4": hub_outs}
         inits, steps = ("10", "100000") if quick else ("20", "1000000")
-        # A forward-flight step costs about a thousand hover steps: fewer of them.
-        flight_steps = "2000" if quick else "20000"
+        flight_steps = str(flight_steps_of(quick))
         res = {name: [] for name in configs}
         for _ in range(1 if quick else 2):
             for name, sets in configs.items():
