@@ -45,11 +45,11 @@
  *   per blade and evaluation: S x 95 + ~20 (azimuth, cyclic pitch, inflow) = 11 420;
  *   per evaluation: B x 11 420 + the Pitt-Peters rates (~40, B > 1);
  *   per sub-step: 4 evaluations + the propagators and the stages (~45 per mode and blade);
- *   per output: B x (S x ~125 (four sums of 10 products, the in-plane load, the Coriolis
- *     terms, six span sums) + M x 12 (modal accelerations and functionals) + ~40 (root loads
- *     into the hub frame));
- *   per 1 ms step: ~ B (46 130 N + 15 160): one blade at N = 4, 2.0e5 operations; four
- *     blades at N = 4, 8.0e5 (three quarters of it the 16 evaluations' modal kinematics and
+ *   per output: B x (S x ~165 (four sums of 10 products, the loads with the in-plane one,
+ *     the Coriolis terms, five span sums, the projection) + M x 12 (modal accelerations and
+ *     functionals) + ~40 (root loads into the hub frame));
+ *   per 1 ms step: ~ B (46 130 N + 20 000): one blade at N = 4, 2.0e5 operations; four
+ *     blades at N = 4, 8.1e5 (three quarters of it the 16 evaluations' modal kinematics and
  *     projection).
  * N is the smallest sub-step count whose result stays within 4e-7 of the peak of the floor's
  * own N = 256 (`accuracy` below; bench/flight_floor.py picks it, bench/README.md gives it).
@@ -261,8 +261,6 @@ static void step(Flight *F) {
 /* The hub outputs at the current state: hub.force[1..3], hub.moment[1..3],
  * rotor.shaft_torque; `shear` (if not NULL) gets blade 1's root shear. */
 static void outputs(const Flight *F, double *out, double *shear) {
-    static Force fo;
-    force(F, F->s0, F->c0, &F->y, &fo);
     double hub[6] = {0};
     for (int b = 0; b < F->blades; ++b) {
         double sp = F->s0 * F->bc[b] + F->c0 * F->bs[b],
@@ -272,7 +270,7 @@ static void outputs(const Flight *F, double *out, double *shear) {
         double vi0 = F->vi + F->omega_r * F->y.nu[0];
         double vi1 = F->omega * (F->y.nu[1] * sp + F->y.nu[2] * cp);
         const double *q = F->y.q[b], *v = F->y.v[b];
-        double slope[S], wdot[S], sdot[S], tail[S];
+        double slope[S], wdot[S], sdot[S], tail[S], gn[S], gm[S];
         for (int k = 0; k < S; ++k) {
             slope[k] = F->wx[0][k] * q[0];
             wdot[k] = F->w[0][k] * v[0];
@@ -295,18 +293,29 @@ static void outputs(const Flight *F, double *out, double *shear) {
             double at = fabs(ut), sg = ut >= 0.0 ? 1.0 : -1.0;
             double fn = F->k * at * (theta * ut - up);
             double ft = -F->k * (theta * up * at - up * up * sg) - F->kd * ut * at;
-            double dx = F->dx[k], gn = dx * fn, gt = dx * ft;
+            double dx = F->dx[k], n = dx * fn, gt = dx * ft;
+            gn[k] = n;
+            gm[k] = F->arm * n;
             /* The Coriolis load of the foreshortening (g = w' w-dot'), its tail integrals. */
             double g = slope[k] * sdot[k], a = 2.0 * F->omega * tail[k];
-            lift += gn;
-            nmom += F->x[k] * gn - slope[k] * a * dx;
+            lift += n;
+            nmom += F->x[k] * n - slope[k] * a * dx;
             inpl += gt + 2.0 * F->omega * g * F->tail_m[k] * dx;
             imom += F->x[k] * gt + 2.0 * F->omega * g * F->tail_mx[k] * dx;
-            torque += F->arm * gn;
+            torque += gm[k];
         }
         double sh = 0.0, mo = 0.0, mcf = 0.0, to = 0.0, tcf = 0.0;
         for (int i = 0; i < M; ++i) {
-            double acc = fo.f[b][i] - F->w2[i] * q[i];
+            /* The modal force (the projection of `force`) and acceleration. */
+            double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
+            const double *wi = F->w[i], *ti = F->th[i];
+            for (int k = 0; k < S; k += 4) {
+                a0 += wi[k] * gn[k] + ti[k] * gm[k];
+                a1 += wi[k + 1] * gn[k + 1] + ti[k + 1] * gm[k + 1];
+                a2 += wi[k + 2] * gn[k + 2] + ti[k + 2] * gm[k + 2];
+                a3 += wi[k + 3] * gn[k + 3] + ti[k + 3] * gm[k + 3];
+            }
+            double acc = ((a0 + a1) + (a2 + a3)) - F->w2[i] * q[i];
             sh += F->fs[i] * acc;
             mo += F->fm[i] * acc;
             mcf += F->fmc[i] * q[i];
