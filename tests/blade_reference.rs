@@ -251,8 +251,11 @@ fn frequencies_fall_monotonically_and_converge_with_the_degree() {
 
 #[test]
 fn precone_scales_the_tension_and_softens_flap_by_omega_squared_sin_squared() {
-    // The draft's precone terms (not BModes'): T ∝ Ω² cos²βp and −½Ω² sin²βp ∫ m w², so in flap
-    // alone ω²(Ω, βp) = ω²(Ω cos βp, 0) − Ω² sin²βp for any mass and stiffness distribution.
+    // The precone terms (not BModes'): the blade coned at its root has the tension
+    // Ω² cos βp ∫ m (r0 + ξ cos βp) = (Ω cos βp)² ∫ m (r0/cos βp + ξ), that of a flat blade at
+    // Ω cos βp on a hub of radius r0/cos βp, and the softening −½Ω² sin²βp ∫ m w², so in flap
+    // alone ω²(Ω, βp; r0) = ω²(Ω cos βp, 0; r0/cos βp) − Ω² sin²βp for any mass and stiffness
+    // distribution.
     let (l, m, ei) = (6.0, 4.0, 2.0e5);
     let sec = move |x: f64| {
         uniform(
@@ -268,7 +271,7 @@ fn precone_scales_the_tension_and_softens_flap_by_omega_squared_sin_squared() {
     coned.hub_radius = 0.5;
     coned.precone = beta;
     let mut flat = blade(l, omega * beta.cos(), &sec, Fields::FLAP);
-    flat.hub_radius = 0.5;
+    flat.hub_radius = 0.5 / beta.cos();
     let (a, b) = (solve(&coned, 14).unwrap(), solve(&flat, 14).unwrap());
     for n in 0..4 {
         let predicted =

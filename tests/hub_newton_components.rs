@@ -439,11 +439,12 @@ fn air_quadrature(m: &Model, span: &Span, mo: &Motion, air: &Air) -> [f64; 12] {
         let a3 = air_integrals(&span.pts3, y, pk, mo, air, span.r0);
         let d: Vec<f64> = a3.iter().zip(&a5).map(|(a, b)| a - b).collect();
         let (er, et, n) = triad(pk);
-        // On the blade: F_n n + F_t e_t, the moment M e_r + x e_r × (F_n n + F_t e_t).
-        let f = n * d[0] + et * d[1];
+        // On the blade: F_n n + F_t e_t and the radial part −(F_n w′ + F_t v′) of the
+        // deflected sections, the moment M e_r + x e_r × (F_n n + F_t e_t).
+        let f = n * d[0] + et * d[1] + er * d[5];
         let mm = er * d[2] - et * d[3] + n * d[4];
         if kb == 0 {
-            rule[..6].copy_from_slice(&[0.0, d[1], d[0], d[2], -d[3], d[4]]);
+            rule[..6].copy_from_slice(&[d[5], d[1], d[0], d[2], -d[3], d[4]]);
         }
         f_hub += f;
         m_hub += mm + (er * span.r0).cross(&f);

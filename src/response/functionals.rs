@@ -33,7 +33,8 @@ pub(crate) struct Functionals {
     /// The same in plane, f_v = −(k_vv v + k_vφ φ) = Ω² m v_cg.
     pub(crate) inplane_k: f64,
     pub(crate) inplane_k_moment: f64,
-    /// ∫ cf r v_cg dx: the axial centrifugal force at the in-plane deflected centre of mass.
+    /// ∫ cf v_cg dx: the axial centrifugal force (cf, per length) at the in-plane deflected
+    /// centre of mass.
     pub(crate) lag_cf: f64,
 }
 
@@ -60,12 +61,11 @@ impl Functionals {
                 let x = xa + xi * h;
                 let dx = wt * h;
                 let (w, wx, th) = fe.interpolate(u, x);
-                let r = c.root_offset + x;
                 // The CG's flap displacement times m: m (w − eθ).
                 let mw = d.m_ww * w + d.m_wphi * th;
                 f.shear += dx * mw;
                 f.moment += dx * x * mw;
-                f.moment_cf += dx * (d.cf * r * w + d.k_w1phi * th);
+                f.moment_cf += dx * (d.cf * w + d.k_w1phi * th);
                 f.torque += dx * (d.m_phiphi * th + d.m_wphi * w);
                 f.torque_cf += dx * (-d.k_phiphi * th - d.k_w1phi * wx);
                 let fw = -(d.k_ww * w + d.k_wphi * th);
@@ -80,7 +80,7 @@ impl Functionals {
                     f.inplane_k += dx * fv;
                     f.inplane_k_moment += dx * x * fv;
                     // m v_cg with the CG offset as the axial force's point of action.
-                    f.lag_cf += dx * d.cf * r * (v + d.m_vphi / d.m_vv * th);
+                    f.lag_cf += dx * d.cf * (v + d.m_vphi / d.m_vv * th);
                     f.torque += dx * d.m_vphi * v;
                     f.torque_cf += dx * (-d.k_vphi * v - d.k_v1phi * vx);
                 }

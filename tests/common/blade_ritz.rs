@@ -14,7 +14,7 @@
 //! Legendre basis on the whole blade. The intervals are the property pieces, not a mesh, and the
 //! space is refined by raising `p`, never by cutting them, so it converges exponentially on each
 //! smooth piece (unlike a mesh of fixed cubic elements, whose error falls as h⁴). Integrals use
-//! Gauss–Legendre quadrature on each interval, so a kink or jump at a break costs no accuracy. The tension T(x) = Ω² cos²βp ∫ₓᴸ m (r0 + ξ) dξ
+//! Gauss–Legendre quadrature on each interval, so a kink or jump at a break costs no accuracy. The tension T(x) = Ω² cos βp ∫ₓᴸ m (r0 + ξ cos βp) dξ
 //! is integrated by nested Gauss quadrature. The generalised eigenproblem K q = ω² M q (both
 //! dense symmetric) is solved as M q = ω⁻² K q with the Cholesky factor of the Jacobi-scaled K
 //! and nalgebra's symmetric eigen-decomposition, so that the lowest frequencies keep full
@@ -22,8 +22,8 @@
 //! positive definite).
 //!
 //! Beyond BModes (both off by default, so that the defaults are BModes' functional): `precone`
-//! scales the tension by cos²βp and adds −½Ω² sin²βp ∫ m (w + e_g cos θ φ)² (the structure
-//! draft's precone terms), and `tip_mass_in_tension` adds M_tip·Ω² cos²βp (r0 + L) to T and
+//! makes the tension that of a blade coned at its root and adds −½Ω² sin²βp ∫ m (w + e_g cos θ φ)² (the structure
+//! draft's precone terms), and `tip_mass_in_tension` adds M_tip·Ω² cos βp (r0 + L cos βp) to T and
 //! the tip mass's own centrifugal terms: F_t c w'_t φ_t (its force at its offset centre of
 //! mass) and the softening −½Ω² M v_t² − ½Ω² sin²βp M (w_t + c φ_t)².
 
@@ -508,6 +508,9 @@ fn assemble(blade: &Blade, degree: usize) -> Result<Assembled, String> {
     let (cb, sb) = (blade.precone.cos(), blade.precone.sin());
     let (cb2, sb2) = (cb * cb, sb * sb);
     let r0 = blade.hub_radius;
+    // The blade coned at its root (r0 in the hub plane): its point ξ at r0 + ξ cos βp from the
+    // shaft, the axial centrifugal force Ω² cos βp (r0 + ξ cos βp) = Ω² cos²βp (r0/cos βp + ξ).
+    let rt = r0 / cb;
     let sec = blade.section;
 
     // Tension at the interval ends, accumulated from the tip, and inside an interval by a
@@ -519,12 +522,12 @@ fn assemble(blade: &Blade, degree: usize) -> Result<Assembled, String> {
             .iter()
             .map(|&(s, w)| {
                 let x = mid + half * s;
-                w * half * sec(x).mass * (r0 + x)
+                w * half * sec(x).mass * (rt + x)
             })
             .sum::<f64>()
     };
     let tip_tension = if blade.tip_mass_in_tension {
-        blade.tip.mass * (r0 + l)
+        blade.tip.mass * (rt + l)
     } else {
         0.0
     };
@@ -692,7 +695,7 @@ fn assemble(blade: &Blade, degree: usize) -> Result<Assembled, String> {
         };
         add_k(v, v, -omega2 * mt);
         // Its axial centrifugal force at the offset centre of mass: F_t c w'_t φ_t.
-        add_k(ws, ph, omega2 * cb2 * mt * (r0 + l) * c);
+        add_k(ws, ph, omega2 * cb2 * mt * (rt + l) * c);
         add_k(w, w, -omega2 * sb2 * mt);
         add_k(w, ph, -omega2 * sb2 * mt * c);
         add_k(ph, ph, -omega2 * sb2 * mt * c * c);

@@ -254,7 +254,8 @@ pub fn strip(air: &Air, ut: f64, up: f64, theta: f64) -> (f64, f64, f64) {
 }
 
 /// The air's load on the blade at ψ from the kinematics at `pts` (per unit span on n, e_t,
-/// the moment about e_r), integrated: (∫F_n, ∫F_t, ∫M, ∫x F_n, ∫x F_t).
+/// the moment about e_r), integrated: (∫F_n, ∫F_t, ∫M, ∫x F_n, ∫x F_t, and the radial part of
+/// the loads on the deflected sections −∫(F_n w′ + F_t v′)).
 pub fn air_integrals(
     pts: &[Point],
     y: &[(f64, f64)],
@@ -262,16 +263,17 @@ pub fn air_integrals(
     mo: &Motion,
     air: &Air,
     r0: f64,
-) -> [f64; 5] {
+) -> [f64; 6] {
     let (er, et, n) = triad(psi);
     let om = OMEGA;
-    let mut out = [0.0; 5];
+    let mut out = [0.0; 6];
     for p in pts {
         let f = fields(p, y);
         let r = r0 + p.x;
         let rel = air.vel + mo.wh.cross(&(er * r));
-        let ut = om * r + rel.dot(&et) + f.vd;
         let ur = -rel.dot(&er);
+        // The chord turned by the lag slope takes the radial flow's part v′ U_R.
+        let ut = om * r + rel.dot(&et) + f.vd + f.vx * ur;
         let upv = air.vi + rel.dot(&n) + f.wd + f.wx * ur;
         let theta =
             air.pitch + air.cyc.0 * psi.cos() + air.cyc.1 * psi.sin() + air.twist * p.x / LENGTH;
@@ -281,6 +283,7 @@ pub fn air_integrals(
         out[2] += p.dx * mm;
         out[3] += p.dx * p.x * fn_;
         out[4] += p.dx * p.x * ft;
+        out[5] -= p.dx * (fn_ * f.wx + ft * f.vx);
     }
     out
 }
@@ -385,15 +388,17 @@ pub fn blade(span: &Span, y: &[(f64, f64)], psi: f64, mo: &Motion, keep: Keep) -
         if let Some(air) = &mo.air {
             let r = r0 + p.x;
             let rel = air.vel + mo.wh.cross(&(er * r));
-            let ut = om * r + rel.dot(&et) + f.vd;
             let ur = -rel.dot(&er);
+            let ut = om * r + rel.dot(&et) + f.vd + f.vx * ur;
             let upv = air.vi + rel.dot(&n) + f.wd + f.wx * ur;
             let theta = air.pitch
                 + air.cyc.0 * psi.cos()
                 + air.cyc.1 * psi.sin()
                 + air.twist * p.x / LENGTH;
             let (fn_, ft, mm) = strip(air, ut, upv, theta);
-            let fa = (n * fn_ + et * ft) * p.dx;
+            // On the deflected section: its normal and chord turned by w′ and v′ (first order,
+            // under the steady lift).
+            let fa = (n * fn_ + et * ft - er * (fn_ * f.wx + ft * f.vx)) * p.dx;
             out.f_ext += fa;
             out.m_ext_root += at.cross(&fa) + er * (mm * p.dx);
             out.m_ext_centre += (root + at).cross(&fa) + er * (mm * p.dx);
