@@ -12,6 +12,7 @@
 //! - [`fnv`]: 64-bit FNV-1a (checksums, cache keys, the GUID);
 //! - [`gauss_tail`]: partial integrals of a function known at the nodes of a Gauss rule;
 //! - [`lawson`]: Lawson's integrating-factor RK4 for forced modal oscillators;
+//! - [`lawson_dp`]: Lawson's form of the Dormand–Prince 5(4) pair, its sub-step control;
 //! - [`modal_map`]: a linear map of the modal state (the outputs), AVX2 at run time;
 //! - [`modal_step`]: the exact step of uncoupled modal oscillators under harmonics, blocked
 //!   for SIMD with a run-time choice of AVX2;
@@ -28,6 +29,7 @@ pub(crate) mod gauss_tail;
 pub(crate) mod inertia;
 pub(crate) mod lanczos;
 pub(crate) mod lawson;
+pub(crate) mod lawson_dp;
 pub(crate) mod modal_map;
 pub(crate) mod modal_step;
 pub(crate) mod newton;
