@@ -1,6 +1,7 @@
 //! The blade's modal response in forward flight: the kept modes driven by the strip loads
 //! ([`super::strip`]) and the inertial loads of the hub's motion, integrated by Lawson's RK4
-//! ([`crate::numeric::lawson`]) with a step-doubling error check.
+//! ([`crate::numeric::lawson_dp`]: Lawson's form of the Dormand–Prince 5(4) pair, its
+//! embedded error estimate and sub-step control; [`stepping`]).
 //!
 //! **Equations.** With the mass-normalised modes φᵢ of the rotating blade (flap w, lag v,
 //! twist θ; the clamped or hinged root of the finite-element model),
@@ -55,10 +56,8 @@ use super::gyroscopic::{Gyroscopic, Rates, RootTerms};
 use super::inflow::glauert;
 pub(crate) use super::non_finite::non_finite_message;
 pub use super::setup::{FlightSetup, InflowModel};
-use crate::model::work;
 use crate::model::{Input, Inputs};
-use crate::numeric::lawson::Lawson4;
-use crate::numeric::short::Short;
+use crate::numeric::lawson_dp::LawsonDp54;
 use crate::response::{Functionals, ResponseError, Sums, natural_frequencies};
 use crate::structure::fem::{FeModel, Field, Modes};
 use nalgebra::{DVector, Vector3};
@@ -140,6 +139,9 @@ impl Split {
 
 use crate::model::variables::MAX_MODES;
 
+mod stepping;
+pub(crate) use stepping::{control, failure};
+
 /// Σᵢ aᵢ bᵢ in four partial sums.
 #[inline]
 fn dot(a: &[f64], b: &[f64]) -> f64 {
@@ -190,7 +192,10 @@ pub struct FlightResponse {
     setup: FlightSetup,
     n: usize,
     w: Vec<f64>,
-    stepper: Lawson4,
+    stepper: LawsonDp54,
+    /// The sub-step size the next communication step starts from (the last accepted
+    /// sub-step's controller proposal; 0 before the first step), s.
+    step_size: f64,
     /// Modal state, interleaved (q₀, q̇₀, q₁, q̇₁, …).
     y: Vec<f64>,
     stations: Vec<Station>,
@@ -354,7 +359,8 @@ impl FlightResponse {
             .map(|f| (f * c.length, shapes_at(f * c.length)))
             .collect();
         Ok(FlightResponse {
-            stepper: Lawson4::new(w.clone(), setup.damping_ratio),
+            stepper: LawsonDp54::new(w.clone(), setup.damping_ratio, 0),
+            step_size: 0.0,
             setup,
             n,
             w,
@@ -409,9 +415,19 @@ impl FlightResponse {
         self.rates = rates;
     }
 
-    /// The largest relative local error estimate of the last step (step doubling).
+    /// The largest relative local error estimate of the last step (the embedded pair's).
     pub fn error_estimate(&self) -> f64 {
         self.last_error
+    }
+
+    /// The sub-step size the next step starts from, s (0: none yet; an FMU state's).
+    pub fn step_size(&self) -> f64 {
+        self.step_size
+    }
+
+    /// Restore the carried sub-step size (an FMU state).
+    pub fn set_step_size(&mut self, h: f64) {
+        self.step_size = h;
     }
 
     /// Restore the last step's error estimate (an FMU state).
@@ -677,91 +693,6 @@ impl FlightResponse {
     pub(crate) fn acceleration(&self, i: usize, force: f64) -> f64 {
         let (q, v) = (self.y[2 * i], self.y[2 * i + 1]);
         force - 2.0 * self.setup.damping_ratio * self.w[i] * v - self.w[i] * self.w[i] * q
-    }
-
-    /// Advance from `t` by `h`. The number of sub-steps is chosen afresh for every step (so a
-    /// step depends on the state, inputs and h only): the azimuth bound first, doubled until
-    /// every sub-step's step-doubling estimate meets the tolerance.
-    pub fn step(&mut self, t: f64, h: f64) -> Result<(), ResponseError> {
-        self.step_within(t, h, work::MAX_WORK).map(|_| ())
-    }
-
-    /// [`FlightResponse::step`] within `budget` load points ([`work`]): a pass of sub-steps
-    /// that would take the step's work past it refuses the step (nothing has moved); returns
-    /// the work spent.
-    pub(crate) fn step_within(
-        &mut self,
-        t: f64,
-        h: f64,
-        budget: f64,
-    ) -> Result<f64, ResponseError> {
-        let first = ((h * self.setup.omega.abs()) / MAX_AZIMUTH_STEP)
-            .ceil()
-            .max(1.0);
-        if first > MAX_SUBSTEPS as f64 {
-            return Err(ResponseError(format!(
-                "the forward-flight step of {h} s sweeps {:.0} revolutions: more than {} \
-                 sub-steps of at most 5 degrees; take shorter communication steps",
-                h * self.setup.omega.abs() / std::f64::consts::TAU,
-                MAX_SUBSTEPS
-            )));
-        }
-        let mut n = first as usize;
-        let inputs = self.inputs;
-        let rates = self.rates;
-        let mut spent = 0.0;
-        loop {
-            let cost = work::step_pass(1, self.n, self.stations.len(), n);
-            if spent + cost > budget {
-                return Err(ResponseError(work::refused(
-                    &format!(
-                        "the forward-flight step from t = {} s over {} s (a pass of {n} \
-                         sub-steps, {} modes at {} stations)",
-                        Short(t),
-                        Short(h),
-                        self.n,
-                        self.stations.len()
-                    ),
-                    spent + cost,
-                    "take shorter communication steps",
-                )));
-            }
-            spent += cost;
-            let mut y = self.y.clone();
-            let mut stepper = std::mem::replace(&mut self.stepper, Lawson4::new(Vec::new(), 0.0));
-            let this = &*self;
-            let mut force = |tau: f64, y: &[f64], f: &mut [f64]| {
-                let at = inputs.advanced(&rates, tau - t);
-                this.forces(tau, y, &at, f, None);
-            };
-            let result = stepper.advance_checked(t, h, n, &mut y, &mut force);
-            self.stepper = stepper;
-            let err = result.map_err(|nf| {
-                ResponseError(format!(
-                    "the forward-flight step from t = {} s over {} s stopped: {}",
-                    Short(t),
-                    Short(h),
-                    non_finite_message(&nf, self.n, 1)
-                ))
-            })?;
-            if err <= self.setup.tolerance {
-                self.y = y;
-                self.last_error = err;
-                return Ok(spent);
-            }
-            if n >= MAX_SUBSTEPS {
-                return Err(ResponseError(format!(
-                    "the forward-flight step from t = {} s over {} s did not meet \
-                     solver.tolerance = {} with {n} sub-steps (estimated error {}): \
-                     the loads change faster than the integrator resolves",
-                    Short(t),
-                    Short(h),
-                    Short(self.setup.tolerance),
-                    Short(err)
-                )));
-            }
-            n *= 2;
-        }
     }
 
     /// The outputs at time `t` (inputs at their current values).

@@ -6,19 +6,19 @@
 //!
 //! Each blade is a [`FlightResponse`] set up with external inflow; the rotor hands every
 //! blade the inflow state as its (ν0, νs, νc) inputs. The stepping is the blades' own —
-//! Lawson's RK4 with the oscillators propagated exactly, here with the inflow states as
-//! plain RK4 components ([`Lawson4::with_plain`]) — with one sub-step count for the rotor,
-//! chosen as a blade's is (azimuth bound, then halved until step doubling meets the
+//! Lawson's form of the Dormand–Prince pair with the oscillators propagated exactly, here
+//! with the inflow states as plain components ([`LawsonDp54::new`]) — with one sub-step
+//! control for the rotor, as a blade's ([`super::response`]'s `stepping`: the azimuth
+//! bound, the size carried from the last step, the embedded estimate within the
 //! tolerance). Without dynamic inflow the blades do not interact and the model steps each on
 //! its own, exactly as a single-blade unit at the same azimuth would.
 
 use super::FlightResponse;
 use super::pitt_peters::{Condition, momentum_rate, rate};
-use super::response::{Integrals, MAX_AZIMUTH_STEP, MAX_SUBSTEPS, non_finite_message};
+use super::response::{Integrals, control, failure};
 use crate::model::work;
 use crate::model::{Input, Inputs};
-use crate::numeric::lawson::Lawson4;
-use crate::numeric::short::Short;
+use crate::numeric::lawson_dp::LawsonDp54;
 use crate::response::ResponseError;
 use std::f64::consts::PI;
 
@@ -58,9 +58,11 @@ pub struct DynamicInflow {
     pub kind: InflowDynamics,
     /// (ν0, νs, νc); νs = νc = 0 under [`InflowDynamics::Momentum`].
     pub nu: [f64; 3],
-    stepper: Option<Lawson4>,
-    /// The last step's error estimate (relative, step doubling).
+    stepper: Option<LawsonDp54>,
+    /// The last step's error estimate (relative, the embedded pair's).
     pub last_error: f64,
+    /// The sub-step size the next step starts from, s (0: none yet; an FMU state's).
+    pub step_size: f64,
 }
 
 /// `inputs` with the inflow inputs replaced by the state `nu`.
@@ -139,6 +141,7 @@ impl DynamicInflow {
             nu,
             stepper: None,
             last_error: 0.0,
+            step_size: 0.0,
         }
     }
 
@@ -210,8 +213,8 @@ impl DynamicInflow {
             .map(|_| ())
     }
 
-    /// [`DynamicInflow::step`] within `budget` load points ([`work`]): a pass of sub-steps
-    /// that would take the step's work past it refuses the step; returns the work spent.
+    /// [`DynamicInflow::step`] within `budget` load points ([`work`]): a sub-step that would
+    /// take the step's work past it refuses the step; returns the work spent.
     pub fn step_within(
         &mut self,
         blades_mut: &mut [&mut FlightResponse],
@@ -222,90 +225,41 @@ impl DynamicInflow {
         let blades: Vec<&FlightResponse> = blades_mut.iter().map(|b| &**b).collect();
         let b0 = blades[0];
         let setup = b0.setup();
-        let omega = setup.omega;
-        let first = ((h * omega.abs()) / MAX_AZIMUTH_STEP).ceil().max(1.0);
-        if first > MAX_SUBSTEPS as f64 {
-            return Err(ResponseError(format!(
-                "the rotor step of {h} s sweeps {:.0} revolutions: more than {MAX_SUBSTEPS} \
-                 sub-steps of at most 5 degrees; take shorter communication steps",
-                h * omega.abs() / std::f64::consts::TAU
-            )));
-        }
-        let tolerance = setup.tolerance;
+        let nb = blades.len();
+        let (modes, stations) = (b0.n_modes(), b0.n_stations());
+        let per = nb as f64 * work::load(modes, stations);
+        let what = "the rotor step";
+        let control = control(what, setup, h, budget, per)?;
         let (inputs, rates) = b0.inputs_and_rates();
         let mut stepper = self.stepper.take().unwrap_or_else(|| {
             let w: Vec<f64> = blades
                 .iter()
                 .flat_map(|b| b.frequencies().iter().copied())
                 .collect();
-            Lawson4::with_plain(w, setup.damping_ratio, 3)
+            LawsonDp54::new(w, setup.damping_ratio, 3)
         });
-        let nb = blades.len();
         let mut ints = vec![Integrals::default(); nb];
         let mut psi = vec![0.0; nb];
-        let y0 = Self::gather(&blades, self.nu);
-        let mut n = first as usize;
-        let (modes, stations) = (b0.n_modes(), b0.n_stations());
-        let mut spent = 0.0;
-        let result = loop {
-            // The step's work is bounded ([`work`]): a pass past the cap refuses the step.
-            let cost = work::step_pass(nb, modes, stations, n);
-            if spent + cost > budget {
-                break Err(ResponseError(work::refused(
-                    &format!(
-                        "the rotor step from t = {} s over {} s (a pass of {n} sub-steps, \
-                         {nb} blades of {modes} modes at {stations} stations)",
-                        Short(t),
-                        Short(h)
-                    ),
-                    spent + cost,
-                    "take shorter communication steps",
-                )));
-            }
-            spent += cost;
-            let mut y = y0.clone();
-            let blades_ref = &blades[..];
-            let kind = self.kind;
-            let mut force = |tau: f64, y: &[f64], f: &mut [f64]| {
-                let at = inputs.advanced(&rates, tau - t);
-                Self::derivative(kind, blades_ref, tau, y, &at, f, (&mut ints, &mut psi));
-            };
-            let err = match stepper.advance_checked(t, h, n, &mut y, &mut force) {
-                Ok(err) => err,
-                Err(nf) => {
-                    break Err(ResponseError(format!(
-                        "the rotor step from t = {} s over {} s stopped: {}",
-                        Short(t),
-                        Short(h),
-                        non_finite_message(&nf, blades[0].n_modes(), nb)
-                    )));
-                }
-            };
-            if err <= tolerance {
-                break Ok((y, err));
-            }
-            if n >= MAX_SUBSTEPS {
-                break Err(ResponseError(format!(
-                    "the rotor step from t = {} s over {} s did not meet solver.tolerance = \
-                     {} with {n} sub-steps (estimated error {})",
-                    Short(t),
-                    Short(h),
-                    Short(tolerance),
-                    Short(err)
-                )));
-            }
-            n *= 2;
+        let mut y = Self::gather(&blades, self.nu);
+        let kind = self.kind;
+        let blades_ref = &blades[..];
+        let mut force = |tau: f64, y: &[f64], f: &mut [f64]| {
+            let at = inputs.advanced(&rates, tau - t);
+            Self::derivative(kind, blades_ref, tau, y, &at, f, (&mut ints, &mut psi));
         };
+        let result = stepper.advance(t, h, &mut y, &mut force, &control, self.step_size);
         self.stepper = Some(stepper);
+        let a =
+            result.map_err(|e| failure(what, (t, h), e, setup.tolerance, (nb, modes, stations)))?;
         drop(blades);
-        let (y, err) = result?;
         let m = y.len() - 3;
-        let per = m / nb;
+        let per_blade = m / nb;
         for (k, b) in blades_mut.iter_mut().enumerate() {
-            b.set_y(&y[k * per..(k + 1) * per]);
+            b.set_y(&y[k * per_blade..(k + 1) * per_blade]);
         }
         self.nu = [y[m], y[m + 1], y[m + 2]];
-        self.last_error = err;
-        Ok(spent)
+        self.last_error = a.error;
+        self.step_size = a.next;
+        Ok(a.evaluations as f64 * per)
     }
 }

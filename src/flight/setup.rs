@@ -40,6 +40,9 @@ pub struct FlightSetup {
     pub lag_damping: f64,
     /// Modal damping ratio ζ.
     pub damping_ratio: f64,
-    /// Relative local error accepted per sub-step (step doubling).
+    /// Relative local error accepted per sub-step (the embedded estimate of
+    /// [`crate::numeric::lawson_dp`]).
     pub tolerance: f64,
+    /// Equal sub-steps per communication step, none refused (0: adaptive).
+    pub substeps: usize,
 }

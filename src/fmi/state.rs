@@ -12,8 +12,9 @@
 //!        | has model u8 [ time f64 | trim inputs N×f64 | blades u32
 //!                        | per blade: modal pairs u32 | (q, q̇) f64 pairs
 //!                                   | azimuth carrier t, sin, cos f64 | age u32
-//!                                   | last error estimate f64
-//!                        | inflow u8 [ ν0, νs, νc f64 | last error estimate f64 ]
+//!                                   | last error estimate f64 | carried sub-step f64
+//!                        | inflow u8 [ ν0, νs, νc f64 | last error estimate f64
+//!                                    | carried sub-step f64 ]
 //!                        | flight u8 | trimmed controls 3×f64
 //!                        | files u32 | per file: parameter (u32 length + UTF-8)
 //!                                   | path (u32 length + UTF-8) | FNV-1a-64 of its bytes u64 ]
@@ -53,7 +54,9 @@ const MAGIC: &[u8; 4] = b"RBFS";
 /// (one maximum restored into every part stayed there); after the controls, the files the
 /// model was built from with the hashes of their bytes. 9: the table's `init.state` and
 /// `init.v_slope` parameters (the start is a function of the parameters: no new state).
-const VERSION: u32 = 9;
+/// 10: the `solver.substeps` parameter; after each blade's error estimate and after the
+/// inflow's, the sub-step size the next step starts from (the adaptive stepping carries it).
+const VERSION: u32 = 10;
 
 /// Everything an instance holds, as fmi2GetFMUstate copies it.
 #[derive(Debug, Clone)]
@@ -167,7 +170,13 @@ impl Snapshot {
                 }
                 let d = m.dynamic_state();
                 p.extend_from_slice(&(d.pairs.len() as u32).to_le_bytes());
-                for ((pairs, a), e) in d.pairs.iter().zip(&d.carriers).zip(&d.errors) {
+                for (((pairs, a), e), hs) in d
+                    .pairs
+                    .iter()
+                    .zip(&d.carriers)
+                    .zip(&d.errors)
+                    .zip(&d.step_sizes)
+                {
                     p.extend_from_slice(&(pairs.len() as u32).to_le_bytes());
                     for (q, v) in pairs {
                         p.extend_from_slice(&q.to_le_bytes());
@@ -178,6 +187,7 @@ impl Snapshot {
                     }
                     p.extend_from_slice(&a.age.to_le_bytes());
                     p.extend_from_slice(&e.to_le_bytes());
+                    p.extend_from_slice(&hs.to_le_bytes());
                 }
                 match d.inflow {
                     None => p.push(0),
@@ -187,6 +197,7 @@ impl Snapshot {
                             p.extend_from_slice(&v.to_le_bytes());
                         }
                         p.extend_from_slice(&d.inflow_error.to_le_bytes());
+                        p.extend_from_slice(&d.inflow_step_size.to_le_bytes());
                     }
                 }
                 p.push(m.is_flight() as u8);
@@ -294,8 +305,10 @@ impl Snapshot {
                     pairs: Vec::with_capacity(blades),
                     carriers: Vec::with_capacity(blades),
                     errors: Vec::with_capacity(blades),
+                    step_sizes: Vec::with_capacity(blades),
                     inflow: None,
                     inflow_error: 0.0,
+                    inflow_step_size: 0.0,
                 };
                 for k in 0..blades {
                     let n = r.u32()? as usize;
@@ -318,12 +331,14 @@ impl Snapshot {
                     }
                     d.carriers.push(carrier);
                     d.errors.push(r.f64()?);
+                    d.step_sizes.push(r.f64()?);
                 }
                 d.inflow = match r.u8()? {
                     0 => None,
                     1 => {
                         let nu = [r.f64()?, r.f64()?, r.f64()?];
                         d.inflow_error = r.f64()?;
+                        d.inflow_step_size = r.f64()?;
                         Some(nu)
                     }
                     _ => return Err("FMU state: bad inflow flag".into()),

@@ -126,6 +126,21 @@ impl Dynamics {
         }
     }
 
+    /// The sub-step size the next step starts from (0 for the exact paper stepping).
+    pub fn step_size(&self) -> f64 {
+        match self {
+            Dynamics::Paper(_) => 0.0,
+            Dynamics::Flight(f) => f.step_size(),
+        }
+    }
+
+    /// Restore the carried sub-step size (ignored by the paper stepping).
+    pub fn set_step_size(&mut self, h: f64) {
+        if let Dynamics::Flight(f) = self {
+            f.set_step_size(h);
+        }
+    }
+
     /// Restore the last step's error estimate (ignored by the paper stepping).
     pub fn set_error_estimate(&mut self, e: f64) {
         if let Dynamics::Flight(f) = self {

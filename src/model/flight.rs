@@ -126,6 +126,9 @@ pub struct FlightParameters {
     /// `solver.tolerance`: the relative local error per sub-step of the forward-flight
     /// stepping, and of the hover stepping with aerodynamic damping under a gust.
     pub tolerance: f64,
+    /// `solver.substeps`: equal sub-steps of every forward-flight communication step, none
+    /// refused (0: adaptive, sized by `solver.tolerance`).
+    pub substeps: i32,
     /// `trim.mode`.
     pub trim: TrimMode,
     /// `trim.thrust_target`, N: the rotor thrust the trim solves for.
@@ -163,11 +166,16 @@ impl Default for FlightParameters {
             blades: 1,
             elastic_twist: false,
             tolerance: 1e-7,
+            substeps: 0,
             trim: TrimMode::None,
             thrust_target: DEFAULT_THRUST_TARGET,
         }
     }
 }
+
+/// Largest `solver.substeps`: the most sub-steps a forward-flight communication step takes
+/// ([`crate::flight::response::MAX_SUBSTEPS`]).
+pub const MAX_SUBSTEPS: i32 = crate::flight::response::MAX_SUBSTEPS as i32;
 
 /// Largest `rotor.blades`.
 pub const MAX_BLADES: i32 = crate::response::MAX_BLADES as i32;
@@ -212,6 +220,13 @@ impl FlightParameters {
             (TOLERANCE_RANGE.0..=TOLERANCE_RANGE.1).contains(&self.tolerance),
             "must lie in [1e-12, 0.01]",
         )?;
+        if !(0..=MAX_SUBSTEPS).contains(&self.substeps) {
+            return Err(ModelError(format!(
+                "solver.substeps = {}: must lie in 0..={MAX_SUBSTEPS} (0: adaptive sub-steps \
+                 within solver.tolerance)",
+                self.substeps
+            )));
+        }
         check(
             "trim.thrust_target",
             self.thrust_target,
@@ -389,6 +404,7 @@ impl Parameters {
             lag_damping: f.lag_damping,
             damping_ratio: self.damping_ratio,
             tolerance: f.tolerance,
+            substeps: f.substeps.max(0) as usize,
         }
     }
 }

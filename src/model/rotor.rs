@@ -121,23 +121,30 @@ impl Model {
         Ok(spent)
     }
 
-    /// A forward-flight step of `dt` whose first pass of sub-steps (the fewest it can take)
-    /// over every blade passes the work cap is refused before anything moves, with the
+    /// A forward-flight step of `dt` whose fewest sub-steps (the azimuth bound's, or
+    /// `solver.substeps`) over every blade pass the work cap is refused before anything moves, with the
     /// longest step that fits ([`super::work`]).
     fn check_step_work(&self, dt: f64, budget: f64) -> Result<(), ResponseError> {
         let Dynamics::Flight(f) = &self.blades[0] else {
             return Ok(());
         };
         let omega = self.params.omega.abs();
-        let first = ((dt * omega) / MAX_AZIMUTH_STEP).ceil().max(1.0);
+        let fixed = self.params.flight.substeps.max(0) as f64;
+        let first = if fixed > 0.0 {
+            fixed
+        } else {
+            ((dt * omega) / MAX_AZIMUTH_STEP).ceil().max(1.0)
+        };
         let (nb, modes, stations) = (self.blades.len(), f.n_modes(), f.n_stations());
-        let per_substep = super::work::step_pass(nb, modes, stations, 1);
-        let estimate = per_substep * first;
+        let per_evaluation = super::work::step_pass(nb, modes, stations, 0);
+        let estimate = per_evaluation * (1.0 + 6.0 * first);
         if estimate <= budget {
             return Ok(());
         }
-        let fits = (budget / per_substep).floor();
-        let advice = if fits >= 1.0 && omega > 0.0 {
+        let fits = ((budget / per_evaluation - 1.0) / 6.0).floor();
+        let advice = if fixed > 0.0 && fits >= 1.0 {
+            format!("set solver.substeps to at most {fits}")
+        } else if fits >= 1.0 && omega > 0.0 {
             format!(
                 "take communication steps of at most {:.3e} s ({fits} sub-steps of 5 degrees)",
                 fits * MAX_AZIMUTH_STEP / omega
@@ -145,10 +152,15 @@ impl Model {
         } else {
             "fewer solver.modes, solver.elements or rotor.blades".to_string()
         };
+        let what = if fixed > 0.0 {
+            "sub-steps (solver.substeps)".to_string()
+        } else {
+            "sub-steps of 5 degrees".to_string()
+        };
         Err(ResponseError(super::work::refused(
             &format!(
-                "the step of {} s: {first} sub-steps of 5 degrees of {nb} blades of \
-                 {modes} modes at {stations} stations",
+                "the step of {} s: {first} {what} of {nb} blades of {modes} modes at \
+                 {stations} stations",
                 Short(dt)
             ),
             estimate,

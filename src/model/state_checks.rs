@@ -18,8 +18,11 @@
 //! - Inflow (ν0, νs, νc, normalised by the tip speed ΩR): momentum theory gives
 //!   `ν = √(C_T / 2)`, 0.07 at a helicopter's C_T ≈ 0.01; `|ν| ≤ 10` (a thrust coefficient of
 //!   200) is past any rotor.
-//! - Error estimates: a step is accepted only when its estimate is within
-//!   `solver.tolerance`, and the exact paper stepping has none: `0 ≤ e ≤ solver.tolerance`.
+//! - Error estimates: an adaptive step is accepted only when its estimate is within
+//!   `solver.tolerance`, and the exact paper stepping has none: `0 ≤ e ≤ solver.tolerance`
+//!   (with fixed `solver.substeps` none is refused: `0 ≤ e`, finite).
+//! - Carried sub-step sizes: `0 ≤ h`, finite, and adaptive at most the 5° of azimuth the
+//!   controller bounds them by (`h ≤ 5° / |Ω|`).
 //! - The paper response's azimuth carrier: a point of the unit circle, `sin² + cos² = 1` to
 //!   1e-12 (the carried values stay within a few 1e-15 of it).
 
@@ -81,9 +84,16 @@ impl Model {
             ));
         }
         let tolerance = self.params.flight.tolerance;
+        let fixed = self.params.flight.substeps > 0;
         let estimate = |what: String, e: f64| {
-            if e.is_finite() && (0.0..=tolerance).contains(&e) {
+            if fixed && e.is_finite() && e >= 0.0 {
                 Ok(())
+            } else if !fixed && e.is_finite() && (0.0..=tolerance).contains(&e) {
+                Ok(())
+            } else if fixed {
+                Err(ModelError(format!(
+                    "FMU state: {what} = {e:e}: must be finite and zero or positive"
+                )))
             } else {
                 Err(ModelError(format!(
                     "FMU state: {what} = {e:e}: must lie within 0 and solver.tolerance = \
@@ -91,6 +101,28 @@ impl Model {
                 )))
             }
         };
+        let omega = self.params.omega.abs();
+        let most = if fixed || omega == 0.0 {
+            f64::INFINITY
+        } else {
+            crate::flight::response::MAX_AZIMUTH_STEP / omega
+        };
+        let step_size = |what: String, h: f64| {
+            if h.is_finite() && h >= 0.0 && h <= most {
+                Ok(())
+            } else {
+                Err(ModelError(format!(
+                    "FMU state: {what} = {h:e} s: must be finite, zero or positive and at \
+                     most {most:e} s (5 degrees of azimuth)"
+                )))
+            }
+        };
+        if state.step_sizes.len() != n {
+            return Err(ModelError(format!(
+                "FMU state has {} sub-step sizes, the model {n} blades",
+                state.step_sizes.len()
+            )));
+        }
         let (q_max, v_max) = (self.modal_coordinate_bound(), self.modal_velocity_bound());
         for (k, (b, pairs)) in self.blades.iter().zip(&state.pairs).enumerate() {
             let blade = k + 1;
@@ -117,6 +149,10 @@ impl Model {
                 }
             }
             estimate(format!("blade {blade}'s error estimate"), state.errors[k])?;
+            step_size(
+                format!("blade {blade}'s sub-step size"),
+                state.step_sizes[k],
+            )?;
             let a = &state.carriers[k];
             let norm = a.sin * a.sin + a.cos * a.cos;
             let on_circle = norm.is_finite() && (norm - 1.0).abs() <= UNIT_CIRCLE;
@@ -149,6 +185,12 @@ impl Model {
                 }
             }
             estimate("the inflow's error estimate".into(), state.inflow_error)?;
+            step_size("the rotor's sub-step size".into(), state.inflow_step_size)?;
+        } else if state.inflow_step_size != 0.0 {
+            return Err(ModelError(format!(
+                "FMU state: the rotor's sub-step size = {:e} s without an inflow state",
+                state.inflow_step_size
+            )));
         } else if state.inflow_error != 0.0 {
             return Err(ModelError(format!(
                 "FMU state: the inflow's error estimate = {:e} without an inflow state",

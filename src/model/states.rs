@@ -37,8 +37,9 @@ pub fn slot(s: usize) -> Slot {
     }
 }
 
-/// The dynamic state of an FMU state: per blade its modal pairs, its paper carrier and its
-/// last step's error estimate; the inflow state and its last step's error estimate.
+/// The dynamic state of an FMU state: per blade its modal pairs, its paper carrier, its
+/// last step's error estimate and the sub-step size its next step starts from; the inflow
+/// state, its last step's error estimate and the rotor's carried sub-step size.
 ///
 /// The estimates are kept apart, as the model holds them: `solver.error_estimate` is their
 /// maximum, and under Pitt–Peters inflow only the inflow's moves (the rotor steps as one
@@ -49,9 +50,13 @@ pub struct DynamicState {
     pub carriers: Vec<Azimuth>,
     /// Each blade's last error estimate (0 for the exact paper stepping).
     pub errors: Vec<f64>,
+    /// Each blade's carried sub-step size, s (0: none yet, and for the paper stepping).
+    pub step_sizes: Vec<f64>,
     pub inflow: Option<[f64; 3]>,
     /// The inflow's last error estimate (0 without dynamic inflow).
     pub inflow_error: f64,
+    /// The rotor's carried sub-step size under dynamic inflow, s (0 without).
+    pub inflow_step_size: f64,
 }
 
 impl Model {
@@ -61,8 +66,10 @@ impl Model {
             pairs: self.blades.iter().map(Dynamics::state).collect(),
             carriers: self.blades.iter().map(Dynamics::azimuth_carrier).collect(),
             errors: self.blades.iter().map(Dynamics::error_estimate).collect(),
+            step_sizes: self.blades.iter().map(Dynamics::step_size).collect(),
             inflow: self.inflow.as_ref().map(|d| d.nu),
             inflow_error: self.inflow.as_ref().map_or(0.0, |d| d.last_error),
+            inflow_step_size: self.inflow.as_ref().map_or(0.0, |d| d.step_size),
         }
     }
 
@@ -89,11 +96,13 @@ impl Model {
         }
         for (k, b) in self.blades.iter_mut().enumerate() {
             b.set_error_estimate(state.errors[k]);
+            b.set_step_size(state.step_sizes[k]);
             b.set_state(state.pairs[k].iter().copied());
         }
         if let (Some(d), Some(nu)) = (&mut self.inflow, state.inflow) {
             d.nu = nu;
             d.last_error = state.inflow_error;
+            d.step_size = state.inflow_step_size;
             self.apply_inputs();
         }
         self.time = time;

@@ -15,6 +15,7 @@ mod flight;
 mod init;
 mod paper;
 mod rotor;
+mod solver;
 mod trim;
 
 /// Largest `solver.modes`; `modes.frequency[1..MAX_MODES]` are declared.
@@ -610,6 +611,7 @@ pub fn variables() -> &'static [Variable] {
         rotor::variables(&mut t);
         trim::variables(&mut t);
         init::variables(&mut t);
+        solver::variables(&mut t);
         Box::leak(t.rows.into_boxed_slice())
     })
 }

@@ -11,10 +11,10 @@
 //! calls). A blade's load evaluation is `modes × stations` load points (stations: three Gauss
 //! points per element).
 //!
-//! - a communication step of `n` sub-steps, each checked by step doubling (one step of h/n
-//!   and two of h/2n, four stages each: [`crate::numeric::lawson::Lawson4::advance_checked`]),
-//!   costs `blades × modes × stations × 12 n`; the sub-steps double until the tolerance is met,
-//!   each pass counted;
+//! - a communication step of `n` sub-steps of Lawson's Dormand–Prince pair costs
+//!   `blades × modes × stations × (1 + 6 n)`: the first stage, then six a sub-step, the
+//!   seventh the next one's first ([`crate::numeric::lawson_dp`]); a rejected sub-step costs
+//!   its six, and the step is refused before a sub-step that would pass the budget;
 //! - one trim revolution of `s` steps costs `modes × stations × 5 s` (four stages and one
 //!   sample a step); the trim counts every revolution it runs;
 //! - a linearization sample costs its `states + inputs` directional derivatives, four
@@ -43,9 +43,9 @@ pub fn load(modes: usize, stations: usize) -> f64 {
     modes as f64 * stations as f64
 }
 
-/// A communication step's pass of `substeps` checked sub-steps over `blades` blades.
+/// A communication step of `substeps` sub-steps over `blades` blades (none rejected).
 pub fn step_pass(blades: usize, modes: usize, stations: usize, substeps: usize) -> f64 {
-    blades as f64 * load(modes, stations) * 12.0 * substeps as f64
+    blades as f64 * load(modes, stations) * (1.0 + 6.0 * substeps as f64)
 }
 
 /// One trim revolution of `steps` steps of one blade.
@@ -80,10 +80,14 @@ pub fn refused(what: &str, estimate: f64, advice: &str) -> String {
 mod tests {
     use super::*;
 
-    /// The step's count is the sum of its factors (12 load evaluations a sub-step).
+    /// The step's count is the product of its factors (six load evaluations a sub-step and
+    /// the first stage).
     #[test]
     fn step_pass_counts_its_factors() {
-        assert_eq!(step_pass(8, 40, 120, 72), 8.0 * 40.0 * 120.0 * 12.0 * 72.0);
+        assert_eq!(
+            step_pass(8, 40, 120, 72),
+            8.0 * 40.0 * 120.0 * (1.0 + 6.0 * 72.0)
+        );
         assert_eq!(revolution(10, 120, 288), 10.0 * 120.0 * 5.0 * 288.0);
     }
 }

@@ -18,9 +18,9 @@
 //! ```
 //!
 //! The oscillators are propagated exactly (no stability limit from the highest mode, exact
-//! free vibration at any step); the forcing is integrated to fourth order. The error estimate
-//! is step doubling (Hairer, Nørsett & Wanner, *Solving ODEs I*, §II.4): one step of h against
-//! two of h/2, local error of the latter ≈ (y_{h/2} − y_h)/15.
+//! free vibration at any step); the forcing is integrated to fourth order. The trim's fixed
+//! steps take it; the communication step takes the embedded fifth-order pair of
+//! [`super::lawson_dp`], which shares [`propagator`] and [`NonFinite`].
 
 /// e^{τA} of one oscillator ẋ = [[0, 1], [−ω², −2ζω]] x, row-major `[a11, a12, a21, a22]`
 /// (underdamped, 0 ≤ ζ < 1, ω > 0: the closed form of the damped harmonic oscillator).
@@ -37,7 +37,7 @@ pub fn propagator(w: f64, zeta: f64, tau: f64) -> [f64; 4] {
     ]
 }
 
-/// Where a value stopped being finite while stepping ([`Lawson4::advance_checked`]).
+/// Where a value stopped being finite while stepping ([`super::lawson_dp::LawsonDp54`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct NonFinite {
     /// In the forcing (`force`'s output: a modal force, or a plain component's derivative)
@@ -50,11 +50,6 @@ pub struct NonFinite {
     pub value: f64,
     /// The time it was found at: the forcing's evaluation time, or the end of the sub-step.
     pub time: f64,
-}
-
-/// The first non-finite entry of `v`, as (index, value).
-fn first_non_finite(v: &[f64]) -> Option<(usize, f64)> {
-    v.iter().position(|x| !x.is_finite()).map(|i| (i, v[i]))
 }
 
 /// The Lawson RK4 stepper of a set of oscillators, with its propagators cached per step size.
@@ -223,72 +218,6 @@ impl Lawson4 {
             y[j] = ey[j] + h / 6.0 * (s[j] + 2.0 * eh[j] + k4[j]);
         }
     }
-
-    /// Advance over `h` in `n` equal sub-steps, each checked by step doubling; returns the
-    /// largest local error estimate relative to `‖y‖∞` (the accepted result is the pair of
-    /// half steps). Every forcing evaluation and every sub-step's result is checked for
-    /// finite values: the first NaN or infinity met ends the advance with where and when it
-    /// appeared (`y` is then not a result; an estimate of a non-finite state would be none:
-    /// NaN compares false and drops out of a maximum).
-    pub fn advance_checked(
-        &mut self,
-        t: f64,
-        h: f64,
-        n: usize,
-        y: &mut [f64],
-        force: &mut impl FnMut(f64, &[f64], &mut [f64]),
-    ) -> Result<f64, NonFinite> {
-        let hs = h / n as f64;
-        let mut worst: f64 = 0.0;
-        let mut full = vec![0.0; y.len()];
-        let bad: std::cell::Cell<Option<NonFinite>> = std::cell::Cell::new(None);
-        let mut checked = |tau: f64, y: &[f64], f: &mut [f64]| {
-            force(tau, y, f);
-            if bad.get().is_none()
-                && let Some((index, value)) = first_non_finite(f)
-            {
-                bad.set(Some(NonFinite {
-                    in_force: true,
-                    index,
-                    value,
-                    time: tau,
-                }));
-            }
-        };
-        for k in 0..n {
-            let tk = t + k as f64 * hs;
-            full.copy_from_slice(y);
-            self.step(tk, hs, &mut full, &mut checked);
-            self.step(tk, 0.5 * hs, y, &mut checked);
-            self.step(tk + 0.5 * hs, 0.5 * hs, y, &mut checked);
-            if let Some(b) = bad.get() {
-                return Err(b);
-            }
-            if let Some((index, value)) = first_non_finite(y).or_else(|| first_non_finite(&full)) {
-                return Err(NonFinite {
-                    in_force: false,
-                    index,
-                    value,
-                    time: tk + hs,
-                });
-            }
-            let scale = y.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-            let diff = y
-                .iter()
-                .zip(&full)
-                .fold(0.0f64, |a, (u, v)| a.max((u - v).abs()));
-            let err = diff / 15.0;
-            let rel = if scale > 0.0 {
-                err / scale
-            } else if err > 0.0 {
-                f64::INFINITY
-            } else {
-                0.0
-            };
-            worst = worst.max(rel);
-        }
-        Ok(worst)
-    }
 }
 
 #[cfg(test)]
@@ -340,25 +269,6 @@ mod tests {
         let mut y = vec![1.0, 0.0];
         l.step(0.0, 5.0, &mut y, &mut |_, _, f| f[0] = 0.0);
         assert!((y[0] - (w * 5.0).cos()).abs() < 1e-13);
-    }
-
-    /// State-dependent forcing: q̈ + ω²q = −c q̇ (damping put in the forcing) against the
-    /// exact damped solution; the step-doubling estimate is of the size of the true error.
-    #[test]
-    fn state_feedback_and_the_error_estimate() {
-        let (w, c): (f64, f64) = (5.0, 0.8);
-        let zeta = c / (2.0 * w);
-        let wd = w * (1.0 - zeta * zeta).sqrt();
-        let exact =
-            |t: f64| (-zeta * w * t).exp() * ((wd * t).cos() + zeta * w / wd * (wd * t).sin());
-        let mut l = Lawson4::new(vec![w], 0.0);
-        let mut y = vec![1.0, 0.0];
-        let est = l
-            .advance_checked(0.0, 1.0, 10, &mut y, &mut |_, y, f| f[0] = -c * y[1])
-            .expect("finite");
-        let err = (y[0] - exact(1.0)).abs();
-        assert!(err < 1e-5, "{err}");
-        assert!(est > 0.0 && est < 1e-4, "{est}");
     }
 
     /// A plain component coupled to an oscillator: ẋ = −a x drives q̈ + ω²q = x; closed

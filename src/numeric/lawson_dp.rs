@@ -110,7 +110,7 @@ impl Propagators {
             node: [None; 7],
             rest: [None; 7],
         };
-        let mut index = |tau: f64, p: &mut Propagators| {
+        let index = |tau: f64, p: &mut Propagators| {
             if tau.abs() < 1e-14 {
                 return None;
             }

@@ -18,7 +18,7 @@ pub static AERO_MODEL: EnumType = EnumType {
         ),
         (
             "blade_element",
-            "quasi-steady blade-element loads in forward flight with the blade's motion, Lawson RK4",
+            "quasi-steady blade-element loads in forward flight with the blade's motion, Lawson Dormand-Prince 5(4)",
         ),
         (
             "none",
@@ -224,7 +224,7 @@ pub(super) fn variables(t: &mut Table) {
     t.real(
         "solver.tolerance",
         "1",
-        "relative local error accepted per sub-step: forward flight (step doubling of Lawson's RK4) and the hover stepping with aero.damping under a gust (step doubling of the exponential midpoint rule)",
+        "relative local error accepted per sub-step: forward flight (the embedded estimate of Lawson's Dormand-Prince 5(4) pair, adaptive solver.substeps = 0) and the hover stepping with aero.damping under a gust (step doubling of the exponential midpoint rule)",
         |p| p.flight.tolerance,
         |p, v| p.flight.tolerance = v,
     );
