@@ -68,8 +68,8 @@ fn a_trim_that_does_not_converge_stops_at_the_cap() {
     assert!(e.contains(&cap()), "{e}");
 }
 
-/// A 2 s step of an 8-blade Pitt–Peters rotor of 40 modes: its first pass alone, 1020
-/// sub-steps of 5° at 44.5 rad/s, is 8 × 40 × 120 × 12 × 1020 = 4.70e8 load points, refused
+/// A 4 s step of an 8-blade Pitt–Peters rotor of 40 modes: its fewest sub-steps alone, 2040
+/// of 5° at 44.5 rad/s, are 8 × 40 × 120 × (1 + 6 × 2040) = 4.70e8 load points, refused
 /// before anything moves with the longest step that fits (the time and state unchanged); a
 /// step within it is taken.
 #[test]
@@ -77,8 +77,9 @@ fn a_step_past_the_cap_is_refused_before_anything_moves() {
     let (p, i) = rotor(8, 40, 0.3, InflowKind::PittPeters, false);
     let mut m = Model::new(p, i, 0.0).expect("rotor");
     let before = (m.time(), m.dynamics().state());
-    let e = m.step(2.0).expect_err("refused").0;
-    let estimate = work::step_pass(8, 40, 120, 1020);
+    let e = m.step(4.0).expect_err("refused").0;
+    let estimate = work::step_pass(8, 40, 120, 2040);
+    assert_eq!(estimate, 8.0 * 40.0 * 120.0 * (1.0 + 6.0 * 2040.0));
     assert!(estimate > MAX_WORK);
     assert!(e.contains(&format!("{estimate:.3e}")), "{e}");
     assert!(e.contains(&cap()), "{e}");
