@@ -18,23 +18,24 @@
 //! 2.9e-7, 1.8e-7). The host's step: a run at 0.25 ms steps against
 //! one at 1 ms, both at the default tolerance, sampled at the same 1 ms points, within 1e-6
 //! of the peak — each within 4e-7 of the reference, so within 8e-7 of each other, whatever
-//! sub-steps each took. And the fixed mode (`solver.substeps`): equal sub-steps, as many as
-//! the adaptive runs take and four times more, against the same reference. Not the fifth
-//! order's 4⁵: measured 27 for one blade, an order of 2.4. We take the strip loads to be
-//! not smooth in time (the reverse-flow boundary sweeps the retreating side once a
-//! revolution, a kink in each station's load as it crosses), which bounds the order by the
-//! kinks' second: the bound is 4² = 16.
+//! sub-steps each took. And the fixed mode (`solver.substeps` = 3: 19 load evaluations a
+//! 1 ms step, against 13 adaptive and 36 with the step doubling), within the same bounds.
+//! Its convergence is not the fifth order's: from two sub-steps to eight the error falls
+//! 27 times (one blade), from three to twelve 14–27 times (an order of about 2; at twelve
+//! the reference's own error, some 1e-9, is no longer negligible). We take the strip loads
+//! to be not smooth in time (the reverse-flow boundary sweeps the inboard retreating side
+//! once a revolution, |U_T| a kink in each station's load as it crosses), which bounds the
+//! order by the kinks' second.
 //!
-//! **Not met** (the four-blade test is ignored, its figures kept here): under Pitt–Peters
+//! **Not met** (the four-blade adaptive test is ignored, its figures kept here): under Pitt–Peters
 //! the hub moment hub.moment[2] of the default run is 9.6e-7 of its peak from the paper's
 //! shape against the reference (the step doubling it replaces: 6.8e-7, also past 4e-7) and
 //! 1.9e-6 from the equilibrium start (step doubling 5.8e-7); the 0.25 ms run differs from
 //! the 1 ms one by 1.1e-6 of that peak. The embedded estimate shares its stages between
 //! both solutions, so an error common to both (a kink's) goes unseen; step doubling, two
 //! solutions of different steps, sees it. At the default tolerance the pair takes two
-//! sub-steps of 0.5 ms (its estimate 4e-9, the tolerance 1e-7); five times tighter it takes
-//! three and the one-blade errors fall to 1.0e-7 of the peak, the four-blade hub moment to
-//! 7.7e-7 (from the equilibrium start).
+//! sub-steps of 0.5 ms (its estimate 4e-9, the tolerance 1e-7); three, as `solver.substeps`
+//! = 3 takes, meet every bound here (four blades: 3.7e-7 in that hub moment).
 
 use rotorblade::model::{AeroModel, InflowKind, InitState, Input, Inputs, Model, Parameters};
 
@@ -98,7 +99,8 @@ fn show(e: [f64; 4]) -> String {
     e.map(|x| format!("{x:.2e}")).join(" ")
 }
 
-fn check(blades: i32, t_end: f64) {
+/// The adaptive control (`solver.substeps` = 0) at the default tolerance.
+fn check_adaptive(blades: i32, t_end: f64) {
     let reference = run(model(blades, 1e-11, 0), 1e-3, t_end);
     let default = run(model(blades, 1e-7, 0), 1e-3, t_end);
     let global = errors(&default, &reference);
@@ -124,38 +126,58 @@ fn check(blades: i32, t_end: f64) {
             show(quarter)
         );
     }
-    // The fixed mode: as many equal sub-steps as the adaptive runs take at 1 ms (two), and
-    // four times as many: at least second order (module documentation), 4² = 16.
-    let two = errors(&run(model(blades, 1e-7, 2), 1e-3, t_end), &reference);
-    let eight = errors(&run(model(blades, 1e-7, 8), 1e-3, t_end), &reference);
+}
+
+/// The fixed mode: three equal sub-steps a 1 ms step (19 load evaluations) against the
+/// adaptive reference; three at 0.25 ms steps against three at 1 ms.
+fn check_fixed(blades: i32, t_end: f64) {
+    let reference = run(model(blades, 1e-11, 0), 1e-3, t_end);
+    let three = run(model(blades, 1e-7, 3), 1e-3, t_end);
+    let global = errors(&three, &reference);
+    let quarter = errors(&run(model(blades, 1e-7, 3), 2.5e-4, t_end), &three);
     println!(
-        "blades {blades}: substeps 2 {}, 8 {}",
-        show(two),
-        show(eight)
+        "blades {blades}: substeps 3 {}, at 0.25 ms against 1 ms {}",
+        show(global),
+        show(quarter)
     );
     for k in 0..4 {
-        assert!(two[k] <= 4e-7, "blades {blades}, output {k}: {}", show(two));
         assert!(
-            eight[k] <= two[k] / 16.0,
-            "output {k}: {} {}",
-            show(two),
-            show(eight)
+            global[k] <= 4e-7,
+            "blades {blades}, output {k}: {}",
+            show(global)
+        );
+        assert!(
+            quarter[k] <= 1e-6,
+            "blades {blades}, output {k}: {}",
+            show(quarter)
         );
     }
 }
 
-/// One blade, uniform inflow, two revolutions.
+/// One blade, uniform inflow, two revolutions: adaptive.
 #[test]
-fn one_blade_is_within_the_documented_global_error() {
-    check(1, 0.3);
+fn one_blade_adaptive_is_within_the_documented_global_error() {
+    check_adaptive(1, 0.3);
 }
 
 /// Four blades with Pitt–Peters inflow (one system of 4 × 10 modes and three inflow
-/// states), one revolution.
+/// states), one revolution: adaptive.
 #[test]
 #[ignore = "not met: hub.moment[2] 9.6e-7 of its peak against 4e-7 (module documentation)"]
-fn four_blades_with_pitt_peters_are_within_the_documented_global_error() {
-    check(4, 0.15);
+fn four_blades_adaptive_are_within_the_documented_global_error() {
+    check_adaptive(4, 0.15);
+}
+
+/// One blade, three fixed sub-steps.
+#[test]
+fn one_blade_at_three_sub_steps_is_within_the_documented_global_error() {
+    check_fixed(1, 0.3);
+}
+
+/// Four blades with Pitt–Peters inflow, three fixed sub-steps.
+#[test]
+fn four_blades_at_three_sub_steps_are_within_the_documented_global_error() {
+    check_fixed(4, 0.15);
 }
 
 /// `solver.substeps` refused out of its range, naming the variable and the value.
