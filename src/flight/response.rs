@@ -483,7 +483,34 @@ impl FlightResponse {
         y: &[f64],
         inputs: &Inputs,
         f: &mut [f64],
+        out: Option<(&mut Integrals, Option<&mut FlightOutputs>)>,
+    ) {
+        self.forces_with(t, y, inputs, f, out, true);
+    }
+
+    /// [`FlightResponse::forces`] with only the lift integrals ∫ F_n dr and ∫ r F_n dr into
+    /// `ints` (Pitt–Peters' forcing, at every stage of a rotor's step): the same forces `f`,
+    /// bit for bit, without the root-load sums (the Coriolis ones cost a pass over the modes
+    /// per station).
+    pub(crate) fn lift_forces(
+        &self,
+        t: f64,
+        y: &[f64],
+        inputs: &Inputs,
+        f: &mut [f64],
+        ints: &mut Integrals,
+    ) {
+        self.forces_with(t, y, inputs, f, Some((ints, None)), false);
+    }
+
+    fn forces_with(
+        &self,
+        t: f64,
+        y: &[f64],
+        inputs: &Inputs,
+        f: &mut [f64],
         mut out: Option<(&mut Integrals, Option<&mut FlightOutputs>)>,
+        root_loads: bool,
     ) {
         let s = &self.setup;
         let n = self.n;
@@ -598,6 +625,7 @@ impl FlightResponse {
         }
         let mut ints = Integrals::default();
         let want = out.is_some();
+        let root = want && root_loads;
         if self.lag {
             self.gyro.add_linear(rates, qd, f);
         }
@@ -614,7 +642,7 @@ impl FlightResponse {
                     f[i] += ws[3 * n + i] * gt;
                 }
             }
-            if self.lag || want {
+            if self.lag || root {
                 let slopes = (&ws[n..2 * n], &ws[4 * n..5 * n]);
                 self.gyro.add_station(
                     k,
@@ -623,19 +651,21 @@ impl FlightResponse {
                     slopes,
                     (q, qd),
                     self.lag.then_some(&mut *f),
-                    want.then_some(&mut ints.coriolis),
+                    root.then_some(&mut ints.coriolis),
                 );
             }
             if want {
                 ints.lift += gn;
                 ints.lift_moment += st.r * gn;
+            }
+            if root {
                 ints.normal_moment += st.x * gn;
                 ints.inplane += gt;
                 ints.inplane_moment += st.x * gt;
                 ints.torque += gm;
             }
         }
-        if want {
+        if root {
             let (nm, im) = (&inr.normal, &inr.inplane);
             ints.normal = ints.lift - (a0n * nm[0] + bn * nm[1]);
             ints.normal_moment -= a0n * nm[2] + bn * nm[3];

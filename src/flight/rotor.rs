@@ -169,12 +169,12 @@ impl DynamicInflow {
         let nu = [y[nb * m], y[nb * m + 1], y[nb * m + 2]];
         let at = with_inflow(*inputs, nu);
         for (k, b) in blades.iter().enumerate() {
-            b.forces(
+            b.lift_forces(
                 t,
                 &y[k * m..(k + 1) * m],
                 &at,
                 &mut f[k * n..(k + 1) * n],
-                Some((&mut ints[k], None)),
+                &mut ints[k],
             );
             psi[k] = b.azimuth(t);
         }
