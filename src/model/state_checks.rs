@@ -86,9 +86,8 @@ impl Model {
         let tolerance = self.params.flight.tolerance;
         let fixed = self.params.flight.substeps > 0;
         let estimate = |what: String, e: f64| {
-            if fixed && e.is_finite() && e >= 0.0 {
-                Ok(())
-            } else if !fixed && e.is_finite() && (0.0..=tolerance).contains(&e) {
+            let most = if fixed { f64::INFINITY } else { tolerance };
+            if e.is_finite() && (0.0..=most).contains(&e) {
                 Ok(())
             } else if fixed {
                 Err(ModelError(format!(

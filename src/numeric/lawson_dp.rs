@@ -284,9 +284,9 @@ impl LawsonDp54 {
                 let e_of = |k: Option<usize>| k.map(|k| &p.e[k][..]);
                 let ys = &mut self.ys;
                 apply_add(e_of(p.node[i]), 1.0, y, ys, false);
-                for j in 0..i {
-                    if A[i][j] != 0.0 {
-                        apply_add(e_of(p.stage[i][j]), h * A[i][j], &self.k[j], ys, true);
+                for (j, &a) in A[i][..i].iter().enumerate() {
+                    if a != 0.0 {
+                        apply_add(e_of(p.stage[i][j]), h * a, &self.k[j], ys, true);
                     }
                 }
             }
