@@ -76,7 +76,8 @@ def _n_inputs(lib):
 
 
 def decode(lib, blob):
-    """The fields of a serialized state (versions 7 and 8 of the format)."""
+    """The fields of a serialized state (versions 7 to 10 of the format; 10 carries each
+    blade's and the inflow's sub-step size after their error estimates)."""
     blob = bytes(blob)
     assert blob[:4] == b"RBFS"
     version, n = struct.unpack_from("<IQ", blob, 4)
@@ -99,12 +100,16 @@ def decode(lib, blob):
                  "carrier": list(r.unpack("3d")), "age": r.u32()}
             if version >= 8:
                 b["error"] = r.f64()
+            if version >= 10:
+                b["step_size"] = r.f64()
             m["blades"].append(b)
         m["inflow"] = None
         if r.u8():
             m["inflow"] = list(r.unpack("3d"))
             if version >= 8:
                 m["inflow_error"] = r.f64()
+            if version >= 10:
+                m["inflow_step_size"] = r.f64()
         if version < 8:
             m["error"] = r.f64()
         m["flight"] = r.u8()
@@ -152,6 +157,8 @@ def encode(lib, d):
             put("I", b["age"])
             if version >= 8:
                 put("d", b["error"])
+            if version >= 10:
+                put("d", b["step_size"])
         if m["inflow"] is None:
             put("B", 0)
         else:
@@ -159,6 +166,8 @@ def encode(lib, d):
             put("3d", *m["inflow"])
             if version >= 8:
                 put("d", m["inflow_error"])
+            if version >= 10:
+                put("d", m["inflow_step_size"])
         if version < 8:
             put("d", m["error"])
         put("B", m["flight"])
@@ -409,6 +418,9 @@ def test_impossible_values_of_forward_flight_are_refused_by_name(lib):
          lambda d: d["model"]["blades"][0].update(error=1e-3)
          if d["version"] >= 8 else d["model"].update(error=1e-3),
          ["error estimate", "1e-3", "solver.tolerance"]),
+        ("a negative carried sub-step size",
+         lambda d: d["model"]["blades"][0].update(step_size=-1e-3),
+         ["blade 1's sub-step size", "-1e-3"]),
     ])
 
 
