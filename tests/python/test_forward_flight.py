@@ -541,7 +541,10 @@ def test_the_lag_damper_adds_its_modal_damping(tmp_path):
     base = {"aero.model": 3, "blade.properties": blade, "blade.root": 2, "hinge.offset": e,
             "hinge.flap_stiffness": 0.0, "aero.drag_coefficient": 0.02, "aero.V_inf": 0.0,
             "rotor.pitch_mode": 2, "rotor.pitch_base": 0.05, "blade.length": length,
-            "solver.elements": 6, "solver.modes": 4, "init.w_slope": 0.0}
+            "solver.elements": 6, "solver.modes": 4, "init.w_slope": 0.0,
+            # From the paper's shape at rest (a blade file's default start is the
+            # equilibrium, which has no lag transient to fit).
+            "init.state": 2}
 
     def decay(sv):
         from scipy.optimize import curve_fit
