@@ -1,5 +1,6 @@
 //! Serialized states that must continue bit for bit, or be refused by name: a Pitt–Peters
-//! rotor's error estimate, a blade file rewritten since the save, a NUL in a string.
+//! rotor's error estimate, the carried sub-step size of a blade and of a rotor, a blade file
+//! rewritten since the save, a NUL in a string.
 
 use super::*;
 use crate::model::{AeroModel, InflowKind};
@@ -46,6 +47,59 @@ fn a_restored_pitt_peters_rotor_steps_the_same_error_estimate() {
         fell,
         "the estimate never fell below {saved:e}: the test shows nothing"
     );
+}
+
+/// The benchmark's forward flight (μ = 0.2 with cyclic, the paper's blade and its 10 modes),
+/// one blade or four with Pitt–Peters inflow: sub-steps smaller than the 1 ms step.
+fn benchmark(blades: i32) -> Model {
+    let mut p = Parameters::default();
+    p.flight.model = AeroModel::BladeElement;
+    p.flight.blades = blades;
+    if blades > 1 {
+        p.flight.inflow = InflowKind::PittPeters;
+    }
+    p.init_state = crate::model::InitState::Paper;
+    let mut i = Inputs::default();
+    i[Input::HubVelocityX] = 43.7;
+    i[Input::CyclicSin] = -0.04;
+    Model::new(p, i, 0.0).expect("the model builds")
+}
+
+/// Serialized and deserialized, the adaptive stepping goes on from the sub-step size it
+/// carried: the same outputs bit for bit and the same work, step by step, for a blade and
+/// for a rotor. Steps of 3 ms, so that the size carried is below the 5° of azimuth (1.96 ms)
+/// a restore that lost it would start from: two sub-steps tried, a different result or a
+/// refused sub-step's six evaluations a blade more.
+#[test]
+fn a_restored_state_steps_on_from_the_carried_sub_step_size() {
+    for blades in [1, 4] {
+        let mut a = benchmark(blades);
+        for _ in 0..20 {
+            a.step(3e-3).unwrap();
+        }
+        let bytes = Snapshot::stepping(a.clone(), 0.0).serialize();
+        let mut b = Snapshot::deserialize(&bytes, None).unwrap().model.unwrap();
+        let d = a.dynamic_state();
+        let carried = if blades > 1 {
+            d.inflow_step_size
+        } else {
+            d.step_sizes[0]
+        };
+        let bound = crate::flight::response::MAX_AZIMUTH_STEP / 44.5;
+        assert!(
+            carried > 0.0 && carried < bound,
+            "blades {blades}: {carried:e}"
+        );
+        let cap = crate::model::work::MAX_WORK;
+        for k in 0..10 {
+            let (wa, wb) = (
+                a.step_within(3e-3, cap).unwrap(),
+                b.step_within(3e-3, cap).unwrap(),
+            );
+            assert_eq!(wa, wb, "blades {blades}, step {k}: work {wa:e} vs {wb:e}");
+            assert_eq!(a.outputs(), b.outputs(), "blades {blades}, step {k}");
+        }
+    }
 }
 
 /// A unique scratch folder under the system's temporary one.
