@@ -666,16 +666,16 @@ impl FlightResponse {
                 );
             }
             if want {
+                ints.lift += gn;
+                ints.lift_moment += st.r * gn;
+            }
+            if root {
                 // The strip's load acts on the deflected section, whose normal and chord
                 // directions are b − w′ a and e_t − v′ a to first order (a, b the coned axis and
                 // flap direction): its axial part −(F_n w′ + F_t v′) dx, first order in the
                 // deflection under the steady lift (the tilt of the thrust with the disc).
                 let lag_slope = if self.lag { dq(&ws[4 * n..5 * n]) } else { 0.0 };
                 ints.radial -= gn * dq(&ws[n..2 * n]) + gt * lag_slope;
-                ints.lift += gn;
-                ints.lift_moment += st.r * gn;
-            }
-            if root {
                 ints.normal_moment += st.x * gn;
                 ints.inplane += gt;
                 ints.inplane_moment += st.x * gt;
