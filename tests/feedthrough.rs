@@ -235,7 +235,10 @@ fn observe(m: &Model) -> (BTreeSet<(usize, usize)>, f64, f64, usize) {
         let (small, large) = (outputs(&small), outputs(&large));
         for ((out, y0), ((_, ys), (_, yl))) in base.iter().zip(small.iter().zip(&large)) {
             let (ds, dl) = ((ys - y0).abs(), (yl - y0).abs());
-            if dl == 0.0 {
+            // A change within 64 roundings of the output's value is rounding (a sum
+            // over blades that cancels by symmetry leaves a few ulps that move with any known):
+            // a dependency moves it by about the step, 10⁻⁴ of its size, at the larger step.
+            if dl <= 64.0 * f64::EPSILON * y0.abs().max(yl.abs()) {
                 continue;
             }
             let ratio = dl / ds;

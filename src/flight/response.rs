@@ -344,7 +344,6 @@ impl FlightResponse {
             },
             &xs,
         );
-        let om = setup.omega;
         let mq = &fe.mass * u0;
         let mut y = vec![0.0; 2 * n];
         for (i, phi) in phis.iter().enumerate() {

@@ -140,7 +140,10 @@ pub fn observed(m: &Model) -> BTreeSet<(usize, usize)> {
         let (small, large) = (output_values(&small, &rows), output_values(&large, &rows));
         for (j, b) in base.iter().enumerate() {
             let (ds, dl) = ((small[j] - b).abs(), (large[j] - b).abs());
-            if dl > 0.0 && dl >= PROPORTIONAL * ds {
+            // Within 64 roundings of the output's value a change is rounding (a sum
+            // over blades that cancels by symmetry leaves a few ulps that move with any known).
+            let rounding = 64.0 * f64::EPSILON * b.abs().max(large[j].abs());
+            if dl > rounding && dl >= PROPORTIONAL * ds {
                 found.insert((rows[j].0, row));
             }
         }

@@ -341,8 +341,8 @@ impl Model {
         let c = &fe.config;
         let mut tension = 0.0;
         for (e, dens) in fe.densities.iter().enumerate() {
-            let (xa, h) = (fe.mesh.nodes()[e], fe.mesh.length_of(e));
-            for &(xi, wt, ref d) in dens {
+            let h = fe.mesh.length_of(e);
+            for &(_, wt, ref d) in dens {
                 tension += wt * h * d.cf;
             }
         }
