@@ -37,14 +37,15 @@ def forward_flight(inst, mu, blades, modes, inflow):
 
 @isolated
 def test_a_step_past_the_cap_is_refused_and_a_shorter_one_taken(lib):
-    """A 2 s step of an 8-blade Pitt-Peters rotor of 40 modes: its first pass of 5-degree
-    sub-steps alone passes the cap; refused before anything moves (fmi2LastSuccessfulTime
-    stays 0), with the longest step that fits; a 2 ms step is then taken."""
+    """A 4 s step of an 8-blade Pitt-Peters rotor of 40 modes: its first pass of 5-degree
+    sub-steps (six evaluations each, docs/model.md "Bounded work") alone passes the cap;
+    refused before anything moves (fmi2LastSuccessfulTime stays 0), with the longest step that
+    fits; a 2 ms step is then taken."""
     with Instance(lib, CS, elements=0) as inst:
         forward_flight(inst, 0.3, 8, 40, 2)
         inst.initialize()
         mark = len(inst.log.messages)
-        assert inst.do_step(0.0, 2.0) == ERROR
+        assert inst.do_step(0.0, 4.0) == ERROR
         text = last_error(inst, mark)
         assert CAP in text and "take communication steps of at most" in text, text
         t = c_double(-1.0)
