@@ -713,9 +713,8 @@ impl FlightResponse {
             **ints_out = ints;
             let Some(o) = probes else { return };
             for (k, (x, sh)) in self.probes.iter().enumerate() {
-                let r = self.root_offset + x;
                 let (ut, up, theta) = section(*x, self.root_offset + x * cb, x * sb, sh);
-                o.alpha[k] = s.strip.loads(ut, up, theta, r, big_r).alpha;
+                o.alpha[k] = s.strip.alpha(ut, up, theta);
                 o.inflow[k] = if om * big_r > 0.0 {
                     up / (om * big_r)
                 } else {

@@ -71,8 +71,6 @@ pub struct SectionLoads {
     pub inplane: f64,
     /// Pitching moment about the elastic axis, nose up, N m/m.
     pub moment: f64,
-    /// Angle of attack, rad.
-    pub alpha: f64,
 }
 
 impl Strip {
@@ -90,12 +88,32 @@ impl Strip {
         (2.0 / std::f64::consts::PI) * (-f).exp().clamp(0.0, 1.0).acos()
     }
 
+    /// The angle of attack at (U_T, U_P, θ), rad: θ − U_P/U_T of linear lift (θ at U_T = 0),
+    /// θ − atan2(U_P, U_T) wrapped with an airfoil table. Apart from [`Strip::loads`]: the
+    /// station loop does not need it, only the probe outputs.
+    pub fn alpha(&self, ut: f64, up: f64, theta: f64) -> f64 {
+        match &self.polar {
+            None if ut != 0.0 => theta - up / ut,
+            None => theta,
+            Some(_) if ut == 0.0 && up == 0.0 => theta,
+            Some(_) => wrap_angle(theta - up.atan2(ut)),
+        }
+    }
+
+    /// Prandtl's factor at (U_T, U_P), radius `r` of `big_r`; 1 without tip loss, with no
+    /// square root or division spent on it.
+    fn loss(&self, ut: f64, up: f64, r: f64, big_r: f64) -> f64 {
+        if self.tip_loss_blades.is_none() {
+            return 1.0;
+        }
+        let u = (ut * ut + up * up).sqrt();
+        let sin_phi = if u > 0.0 { up / u } else { 0.0 };
+        self.tip_loss(r, big_r, sin_phi)
+    }
+
     /// The loads at (U_T, U_P, θ), radius `r` of `big_r`.
     pub fn loads(&self, ut: f64, up: f64, theta: f64, r: f64, big_r: f64) -> SectionLoads {
-        let u2 = ut * ut + up * up;
-        let u = u2.sqrt();
-        let sin_phi = if u > 0.0 { up / u } else { 0.0 };
-        let fl = self.tip_loss(r, big_r, sin_phi);
+        let fl = self.loss(ut, up, r, big_r);
         match &self.polar {
             None => {
                 let k = 0.5 * self.rho * self.chord * self.lift_slope;
@@ -104,20 +122,17 @@ impl Strip {
                 let normal = fl * k * (theta * ut * at - up * at);
                 let induced = -fl * k * (theta * up * at - up * up * sgn);
                 let profile = -0.5 * self.rho * self.chord * self.cd0 * ut * at;
-                let alpha = if at > 0.0 { theta - up / ut } else { theta };
                 SectionLoads {
                     normal,
                     inplane: induced + profile,
                     moment: self.arm * normal,
-                    alpha,
                 }
             }
             Some(p) => {
+                let u2 = ut * ut + up * up;
+                let u = u2.sqrt();
                 if u == 0.0 {
-                    return SectionLoads {
-                        alpha: theta,
-                        ..Default::default()
-                    };
+                    return SectionLoads::default();
                 }
                 let phi = up.atan2(ut);
                 let alpha = wrap_angle(theta - phi);
@@ -130,7 +145,6 @@ impl Strip {
                     normal,
                     inplane: -lift * sp - drag * cp,
                     moment: self.arm * normal + q * self.chord * cm,
-                    alpha,
                 }
             }
         }
@@ -165,7 +179,7 @@ mod tests {
         let d = 0.5 * 1.225 * 0.27 * 0.01 * ut * ut;
         assert!((l.inplane + l.normal * up / ut + d).abs() < 1e-9);
         assert!((l.moment - 0.05 * l.normal).abs() < 1e-12);
-        assert!((l.alpha - (th - up / ut)).abs() < 1e-15);
+        assert!((s.alpha(ut, up, th) - (th - up / ut)).abs() < 1e-15);
     }
 
     /// A flat plate at θ = 0 in reverse flow with a down-flow is pushed down (the down-flow
