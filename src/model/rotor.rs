@@ -136,12 +136,11 @@ impl Model {
             ((dt * omega) / MAX_AZIMUTH_STEP).ceil().max(1.0)
         };
         let (nb, modes, stations) = (self.blades.len(), f.n_modes(), f.n_stations());
-        let per_evaluation = super::work::step_pass(nb, modes, stations, 0);
-        let estimate = per_evaluation * (1.0 + 6.0 * first);
+        let estimate = super::work::step_pass(nb, modes, stations, first as usize);
         if estimate <= budget {
             return Ok(());
         }
-        let fits = ((budget / per_evaluation - 1.0) / 6.0).floor();
+        let fits = super::work::substeps_within(nb, modes, stations, budget);
         let advice = if fixed > 0.0 && fits >= 1.0 {
             format!("set solver.substeps to at most {fits}")
         } else if fits >= 1.0 && omega > 0.0 {

@@ -48,6 +48,13 @@ pub fn step_pass(blades: usize, modes: usize, stations: usize, substeps: usize) 
     blades as f64 * load(modes, stations) * (1.0 + 6.0 * substeps as f64)
 }
 
+/// The most sub-steps a communication step over `blades` blades can take within `budget`
+/// load points: the inverse of [`step_pass`] (negative when not even the first stage fits).
+pub fn substeps_within(blades: usize, modes: usize, stations: usize, budget: f64) -> f64 {
+    let first = step_pass(blades, modes, stations, 0);
+    ((budget / first - 1.0) / 6.0).floor()
+}
+
 /// One trim revolution of `steps` steps of one blade.
 pub fn revolution(modes: usize, stations: usize, steps: usize) -> f64 {
     load(modes, stations) * 5.0 * steps as f64
@@ -89,5 +96,9 @@ mod tests {
             8.0 * 40.0 * 120.0 * (1.0 + 6.0 * 72.0)
         );
         assert_eq!(revolution(10, 120, 288), 10.0 * 120.0 * 5.0 * 288.0);
+        // The inverse: the budget of 72 sub-steps fits 72, one load point less 71.
+        let budget = step_pass(8, 40, 120, 72);
+        assert_eq!(substeps_within(8, 40, 120, budget), 72.0);
+        assert_eq!(substeps_within(8, 40, 120, budget - 1.0), 71.0);
     }
 }
