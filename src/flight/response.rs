@@ -592,7 +592,7 @@ impl FlightResponse {
         let dq = |a: &[f64]| dot(a, q);
         let dv = |a: &[f64]| dot(a, qd);
         // Kinematics of one point at distance rh from the shaft and height z: (U_T, U_P, θ)
-        // from the shapes there; sr, sn the rigid section's velocity relative to the air on
+        // and the slopes (w′, v′) from the shapes there; sr, sn the rigid section's velocity relative to the air on
         // e_r and n (the inflow down the shaft), turned onto the coned axis and flap direction.
         let section = |x: f64, rh: f64, z: f64, sh: &Shapes| {
             let ws = &sh.0;
@@ -626,7 +626,7 @@ impl FlightResponse {
             let ut = om * rh + gust + vt + rh * ct + z * dt + vd + ut_transport + vx * ur;
             let up = cb * sn - sb * sr + wd + wx * ur + up_transport;
             let theta = theta0 + s.twist * x / self.length + th;
-            (ut, up, theta)
+            (ut, up, theta, wx, vx)
         };
         // The inertial loads, from the set-up integrals (a = A + r B).
         let inr = &self.inertia;
@@ -640,7 +640,7 @@ impl FlightResponse {
             self.gyro.add_linear(rates, qd, f);
         }
         for (k, (st, sh)) in self.stations.iter().zip(&self.shapes).enumerate() {
-            let (ut, up, theta) = section(st.x, st.rh, st.z, sh);
+            let (ut, up, theta, wx, vx) = section(st.x, st.rh, st.z, sh);
             let l = s.strip.loads(ut, up, theta, st.r, big_r);
             let ws = &sh.0;
             let (gn, gm, gt) = (st.dx * l.normal, st.dx * l.moment, st.dx * l.inplane);
@@ -673,8 +673,7 @@ impl FlightResponse {
                 // directions are b − w′ a and e_t − v′ a to first order (a, b the coned axis and
                 // flap direction): its axial part −(F_n w′ + F_t v′) dx, first order in the
                 // deflection under the steady lift (the tilt of the thrust with the disc).
-                let lag_slope = if self.lag { dq(&ws[4 * n..5 * n]) } else { 0.0 };
-                ints.radial -= gn * dq(&ws[n..2 * n]) + gt * lag_slope;
+                ints.radial -= gn * wx + gt * vx;
                 ints.normal_moment += st.x * gn;
                 ints.inplane += gt;
                 ints.inplane_moment += st.x * gt;
@@ -713,7 +712,7 @@ impl FlightResponse {
             **ints_out = ints;
             let Some(o) = probes else { return };
             for (k, (x, sh)) in self.probes.iter().enumerate() {
-                let (ut, up, theta) = section(*x, self.root_offset + x * cb, x * sb, sh);
+                let (ut, up, theta, ..) = section(*x, self.root_offset + x * cb, x * sb, sh);
                 o.alpha[k] = s.strip.alpha(ut, up, theta);
                 o.inflow[k] = if om * big_r > 0.0 {
                     up / (om * big_r)
