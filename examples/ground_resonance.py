@@ -122,12 +122,13 @@ def load(fmu):
     return lib
 
 
-def linearize(lib, setup, omega, blade_file):
-    """The rotor's A, B, C, D at Ω with B's columns `hub.acceleration[1..2]` and C's, D's rows
-    `hub.force[1..2]`."""
+def linearize_at(lib, params, inputs):
+    """The C API linearization (rb_instance_new_at, rb_instance_linearize) of the instance
+    with `params` (name: value) and the start `inputs` (name: value) at t = 0: the matrices
+    {"A", "B", "C", "D"} and the names of its states, inputs and outputs."""
     cfg = lib.rb_config_new()
     try:
-        for name, value in parameters(setup, omega, blade_file).items():
+        for name, value in params.items():
             if isinstance(value, str):
                 status = lib.rb_config_set_string(cfg, name.encode(), value.encode())
             elif isinstance(value, int):
@@ -135,11 +136,11 @@ def linearize(lib, setup, omega, blade_file):
             else:
                 status = lib.rb_config_set_real(cfg, name.encode(), value)
             _check(lib, status, name)
-        names = (ctypes.c_char_p * 1)(b"aero.V_inf")
-        values = (ctypes.c_double * 1)(0.0)
+        names = (ctypes.c_char_p * len(inputs))(*[k.encode() for k in inputs])
+        values = (ctypes.c_double * len(inputs))(*inputs.values())
         inst = ctypes.c_void_p()
-        _check(lib, lib.rb_instance_new_at(cfg, 0.0, names, values, 1, ctypes.byref(inst)),
-               "rb_instance_new_at")
+        _check(lib, lib.rb_instance_new_at(cfg, 0.0, names, values, len(inputs),
+                                           ctypes.byref(inst)), "rb_instance_new_at")
         lin = ctypes.c_void_p()
         try:
             _check(lib, lib.rb_instance_linearize(inst, 1, ctypes.byref(lin)),
@@ -155,12 +156,20 @@ def linearize(lib, setup, omega, blade_file):
                 buf = (ctypes.c_double * (r * c))()
                 _check(lib, lib.rb_linearization_matrix(lin, key.encode(), buf, r * c), key)
                 out[key] = np.array(buf).reshape(r, c)
-            inputs = [lib.rb_linearization_name(lin, 1, i).decode() for i in range(nu)]
-            outputs = [lib.rb_linearization_name(lin, 2, i).decode() for i in range(ny)]
+            names = [[lib.rb_linearization_name(lin, kind, i).decode() for i in range(size)]
+                     for kind, size in ((0, nx), (1, nu), (2, ny))]
         finally:
             lib.rb_linearization_free(lin)
     finally:
         lib.rb_config_free(cfg)
+    return out, names
+
+
+def linearize(lib, setup, omega, blade_file):
+    """The rotor's A, B, C, D at Ω with B's columns `hub.acceleration[1..2]` and C's, D's rows
+    `hub.force[1..2]`."""
+    out, (_, inputs, outputs) = linearize_at(lib, parameters(setup, omega, blade_file),
+                                             {"aero.V_inf": 0.0})
     iu = [inputs.index(n) for n in ACCELERATION]
     iy = [outputs.index(n) for n in FORCE]
     return out["A"], out["B"][:, iu], out["C"][iy, :], out["D"][np.ix_(iy, iu)]

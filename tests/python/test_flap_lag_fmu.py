@@ -40,7 +40,6 @@ tolerance (flap 1.7e-3, lag 7.7e-3 at 2.5°; 2.5e-2 and 0.13 at 10°; printed): 
 comparison is of the same linearization, not of a looser one.
 """
 
-import ctypes
 import math
 import pathlib
 import shutil
@@ -54,7 +53,6 @@ import flap_lag_reference as fl
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "examples"))
 import ground_resonance as ex  # noqa: E402
-from native import _check  # noqa: E402
 
 OMEGA, E, L, MASS = 44.5, 0.5, 4.91, 10.0
 K_BETA, K_ZETA = 2e5, 5e4
@@ -112,40 +110,8 @@ def parameters(blade_file, ref, aero=4, inflow=1, w_slope=0.0, init_state=2):
 
 def linearize(lib, params, inputs=None):
     """The C API's A (the instance's state at t = 0) and its state names."""
-    inputs = {"aero.V_inf": 0.0, **(inputs or {})}
-    cfg = lib.rb_config_new()
-    try:
-        for name, value in params.items():
-            if isinstance(value, str):
-                status = lib.rb_config_set_string(cfg, name.encode(), value.encode())
-            elif isinstance(value, int):
-                status = lib.rb_config_set_integer(cfg, name.encode(), value)
-            else:
-                status = lib.rb_config_set_real(cfg, name.encode(), value)
-            _check(lib, status, name)
-        names = (ctypes.c_char_p * len(inputs))(*[k.encode() for k in inputs])
-        values = (ctypes.c_double * len(inputs))(*inputs.values())
-        inst = ctypes.c_void_p()
-        _check(lib, lib.rb_instance_new_at(cfg, 0.0, names, values, len(inputs),
-                                           ctypes.byref(inst)), "rb_instance_new_at")
-        lin = ctypes.c_void_p()
-        try:
-            _check(lib, lib.rb_instance_linearize(inst, 1, ctypes.byref(lin)),
-                   "rb_instance_linearize")
-        finally:
-            lib.rb_instance_free(inst)
-        try:
-            dims = [ctypes.c_size_t() for _ in range(3)]
-            _check(lib, lib.rb_linearization_dims(lin, *[ctypes.byref(d) for d in dims]), "dims")
-            nx = dims[0].value
-            buf = (ctypes.c_double * (nx * nx))()
-            _check(lib, lib.rb_linearization_matrix(lin, b"A", buf, nx * nx), "A")
-            states = [lib.rb_linearization_name(lin, 0, i).decode() for i in range(nx)]
-            return np.array(buf).reshape(nx, nx), states
-        finally:
-            lib.rb_linearization_free(lin)
-    finally:
-        lib.rb_config_free(cfg)
+    out, (states, _, _) = ex.linearize_at(lib, params, {"aero.V_inf": 0.0, **(inputs or {})})
+    return out["A"], states
 
 
 def reference_eigenvalues(ref, q0=(0.0, 0.0)):
